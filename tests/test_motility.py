@@ -186,3 +186,69 @@ def test_greens_theorem_random_ellipses(rc, frac_r, ac, frac_a, phase):
     loop = _ellipse(rc, frac_r * rc, ac, da, phase)
     line, area = np.array(hs.net_displacement(loop)), np.array(area_integral(loop))
     assert np.all(np.abs(line - area) <= 1e-6 * np.abs(line).max() + 1e-14)
+
+
+# --------------------------------------------------------------------------
+# the RFT fast path: closed-form dR, dD and one real 2 x 2 factorisation (issue 16)
+# --------------------------------------------------------------------------
+def _fd4_partials(a, r, drag, h_rel=1e-4, h_a=1e-4):
+    """4th-order central differences of the connection: (d/dr_h M[:, 1], d/dalpha M[:, 0]), each B + (2,).
+
+    Truncation error h^4 f^(5) / 30; round-off about 1e-13 |M| / h (the connection's accuracy over the step).
+    """
+    c = [(-2, 1 / 12), (-1, -2 / 3), (1, 2 / 3), (2, -1 / 12)]
+    h_r = h_rel * r
+    d_r = sum(w * hs.connection(a, r + j * h_r, drag=drag) for j, w in c) / h_r[..., None, None]
+    d_a = sum(w * hs.connection(a + j * h_a, r, drag=drag) for j, w in c) / h_a
+    return d_r[..., :, 1], d_a[..., :, 0]
+
+
+@pytest.mark.parametrize("ratio", [2.0, 3.0])
+def test_closed_form_curl_matches_complex_step_eq_deltaYA_deltaTA(ratio):
+    """Real closed-form derivatives vs the general complex-step path, k up to 200, to 1e-9 of the curl's terms.
+
+    Tolerance stated in advance: the complex step is as accurate as the quadrature connection (about
+    1e-11 relative, with round-off growing like eps k^2, about 1e-11 at k = 200), the closed form to
+    1e-12; 1e-9 of the largest of the two partial derivatives the curl subtracts leaves 100x room.
+    """
+    drag = RFT(ratio)
+    a, r = np.meshgrid(np.linspace(0.02, 0.97, 7), np.geomspace(0.005, 20.0, 9), indexing="ij")
+    m_cf, c_cf = connection_and_curl(a, r, drag=drag, method="closed_form")
+    m_cs, c_cs = connection_and_curl(a, r, drag=drag, method="complex_step")
+    d_r, d_a = _fd4_partials(a, r, drag)
+    scale = np.maximum(np.abs(d_r).max(-1), np.abs(d_a).max(-1))[..., None]
+    assert np.all(np.abs(c_cf - c_cs) <= 1e-9 * scale), np.max(np.abs(c_cf - c_cs) / scale)
+    assert np.all(np.abs(m_cf - m_cs) <= 1e-11 * np.abs(m_cs).max((-1, -2), keepdims=True))
+
+
+def test_closed_form_curl_matches_central_differences():
+    """Closed-form curl vs 4th-order central differences of the connection, k <= 20, to 1e-6 of its terms.
+
+    Tolerance stated in advance: steps 1e-4 (relative in r_h, absolute in alpha); with k <= 20 and
+    |dk/dalpha| = alpha k / (1 - alpha^2) <= 95 the truncation (h k_eff)^4 / 30 is below 1e-9, and
+    round-off 1e-13 / 1e-4 = 1e-9 of |M|; 1e-6 of the partials' scale is 1000x that.
+    """
+    a, r = np.meshgrid(np.linspace(0.05, 0.9, 6), np.geomspace(0.05, 2.0, 7), indexing="ij")
+    _, c_cf = connection_and_curl(a, r)
+    d_r, d_a = _fd4_partials(a, r, None)
+    scale = np.maximum(np.abs(d_r).max(-1), np.abs(d_a).max(-1))[..., None]
+    assert np.all(np.abs(c_cf - (d_r - d_a)) <= 1e-6 * scale), np.max(np.abs(c_cf - (d_r - d_a)) / scale)
+
+
+def test_closed_form_connection_equals_connection():
+    """The fast path's connection is the solver's (same closed-form entries, another assembly): 1e-12."""
+    a, r = np.meshgrid(np.linspace(0.0, 0.999, 8), np.geomspace(1e-3, 1e6, 9), indexing="ij")
+    m, _ = connection_and_curl(a, r)
+    ref = hs.connection(a, r)
+    assert np.all(np.abs(m - ref) <= 1e-12 * np.abs(ref).max((-1, -2), keepdims=True))
+
+
+def test_connection_and_curl_method_choice():
+    with pytest.raises(ValueError, match="method"):
+        connection_and_curl(0.5, 0.3, method="fast")
+    with pytest.raises(ValueError, match="closed_form.*RFT"):
+        connection_and_curl(0.5, 0.3, drag=_PartlyReal(), method="closed_form")
+    with pytest.raises(ValueError, match="k"):  # the supported range of connection, on the fast path too
+        connection_and_curl(0.5, 1e-4)
+    with pytest.raises(ValueError, match="rh"):
+        connection_and_curl(0.5, 1e13)

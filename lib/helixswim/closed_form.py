@@ -21,7 +21,7 @@ import numpy as np
 from . import _rft_closed_generated as _gen
 from ._checks import broadcast, check_alpha, check_positive
 
-__all__ = ["helix_rft_matrices", "RFTMatrices", "RFTMatrixJets"]
+__all__ = ["helix_rft_matrices", "connection_and_curl", "RFTMatrices", "RFTMatrixJets"]
 
 #: configurations evaluated per vectorised call (bounds the memory of the temporaries)
 CHUNK = 1 << 12
@@ -406,3 +406,148 @@ def helix_rft_matrices(alpha, r_h, ratio=2.0, *, derivatives=False, zeta_par=1.0
         return RFTMatrices(*shaped)
     R, D, dR_r, dD_r, dR_a, dD_a = shaped
     return RFTMatrixJets(R, D, dR_r, dR_a, dD_r, dD_a)
+
+
+# --------------------------------------------------------------------------
+# the connection and both motility maps from one real 2 x 2 factorisation
+# --------------------------------------------------------------------------
+#: configurations per chunk of :func:`connection_and_curl` (a few hundred temporaries of this length)
+CURL_CHUNK = 1 << 13
+
+#: the (F_y, L_y) rows and (U_y, Omega_y) columns of the y-block
+_Y = (1, 4)
+
+
+def _y_plan():
+    """The y-block part of :func:`_plan`: {(i, j): terms} for R (i, j in {1, 4}, i <= j) and D (i in {1, 4})."""
+    r_plan = {ij: terms for ij, terms in _R_PLAN.items() if ij[0] in _Y and ij[1] in _Y}
+    d_plan = {im: terms for im, terms in _D_PLAN.items() if im[0] in _Y}
+    return r_plan, d_plan
+
+
+_RY_PLAN, _DY_PLAN = _y_plan()
+
+
+def _y_assemble(plan, get, lam):
+    """Entries of the plan, {(i, j): array or 0.0}, from ``get(entry index)`` with weights P = lam, Q = 1 - lam."""
+    weight = {"P": lam, "Q": 1.0 - lam}
+    return {ij: sum(weight[kind] * (sign * get(idx)) for idx, kind, sign in terms) for ij, terms in plan.items()}
+
+
+def _solve_y(a11, a14, a44, inv_det, f1, f4):
+    """-A^{-1} (f1, f4) for the symmetric 2 x 2 block A = [[a11, a14], [a14, a44]] (Cramer, inv_det given)."""
+    return (a14 * f4 - a44 * f1) * inv_det, (a14 * f1 - a11 * f4) * inv_det
+
+
+def _curl_chunk(a, r, lam, fn):
+    """Connection (4, N) and curl (2, N) for flat arrays of one series/closed branch (``fn`` the jets function).
+
+    Rows of the connection: (M^{Y,r}, M^{Y,alpha}, M^{theta,r}, M^{theta,alpha}); of the curl: (c_Y, c_theta).
+    Returns also c_y (N,), the centroid's offset (for the solver's extent check).
+    """
+    sg = np.sqrt((1.0 - a) * (1.0 + a))  # Eq. (inext), exactly as in _chunk
+    k = sg / r
+    jets = fn(a, sg, k)  # per entry: value, d/da, d/dsg, d/dk
+    # chain rule with Eq. (inext): d/dr_h = -(k/r_h) d/dk; d/dalpha = d/da - (a/sg)(d/dsg + d/dk / r_h)
+    f_r = -k / r
+    f_a = -a / sg
+    ir = 1.0 / r
+
+    def val(i):
+        return jets[4 * i]
+
+    def d_r(i):
+        return f_r * jets[4 * i + 3]
+
+    def d_a(i):
+        return jets[4 * i + 1] + f_a * (jets[4 * i + 2] + jets[4 * i + 3] * ir)
+
+    rv = _y_assemble(_RY_PLAN, val, lam)
+    rv[(1, 1)] = rv.get((1, 1), 0.0) + 2.0 * lam  # P: the constant 2 I of the force block
+    dv = _y_assemble(_DY_PLAN, val, lam)
+    a11, a14, a44 = (rv.get(ij, 0.0) for ij in ((1, 1), (1, 4), (4, 4)))
+    # the one factorisation of the configuration, reused for M and both of its derivatives
+    inv_det = 1.0 / (a11 * a44 - a14 * a14)
+    m = {}
+    for col in (0, 1):
+        m[1, col], m[4, col] = _solve_y(a11, a14, a44, inv_det, dv.get((1, col), 0.0), dv.get((4, col), 0.0))
+    curl_terms = {}
+    # the curl needs d/dr_h of the alpha-column and d/dalpha of the r_h-column
+    for name, deriv, col in (("r", d_r, 1), ("alpha", d_a, 0)):
+        dr_ = _y_assemble(_RY_PLAN, deriv, lam)
+        dd_ = _y_assemble(_DY_PLAN, deriv, lam)
+        b11, b14, b44 = (dr_.get(ij, 0.0) for ij in ((1, 1), (1, 4), (4, 4)))
+        # dM = -A^{-1} (dA M + dD)
+        f1 = b11 * m[1, col] + b14 * m[4, col] + dd_.get((1, col), 0.0)
+        f4 = b14 * m[1, col] + b44 * m[4, col] + dd_.get((4, col), 0.0)
+        curl_terms[name] = _solve_y(a11, a14, a44, inv_det, f1, f4)
+    conn = np.stack(np.broadcast_arrays(m[1, 0], m[1, 1], m[4, 0], m[4, 1]))
+    (dr_y, dr_t), (da_y, da_t) = curl_terms["r"], curl_terms["alpha"]
+    curl = np.stack([dr_y - da_y, dr_t - da_t])
+    return conn, curl, r * val(_ENTRY_INDEX["SINC"])
+
+
+def connection_and_curl(alpha, r_h, ratio=2.0):
+    r"""The connection and both motility maps of the helix under RFT, from closed forms and one real solve.
+
+    Parameters
+    ----------
+    alpha : array_like
+        Cosine of the helix angle, in [0, 1) (the alpha-column diverges at the rod).
+    r_h : array_like
+        Helix radius, in (0, inf).
+    ratio : float
+        Drag anisotropy :math:`\zeta_\perp/\zeta_\parallel`, a positive scalar.
+
+    Returns
+    -------
+    M : ndarray, B + (2, 2)
+        The connection of Eq. (28) (``linear``): rows :math:`(U^y, \omega^y)`,
+        columns :math:`(\dot r_h, \dot\alpha)`.
+    curl : ndarray, B + (2,)
+        :math:`(c_Y, c_\theta) = \partial_{r_h}M^{\cdot,\alpha} - \partial_\alpha M^{\cdot,r}`.
+    c_y : ndarray, B
+        The centroid's offset :math:`r_h\sin k/k` along y (for the solver's extent check).
+
+    Raises
+    ------
+    ValueError
+        For alpha outside [0, 1), r_h <= 0, ratio <= 0 or not a scalar, non-finite
+        or empty input, or shapes that do not broadcast.
+
+    Notes
+    -----
+    About the centroid only the :math:`(F_y, L_y)\times(U_y,\Omega_y)` block
+    :math:`\mathsf A` of R and the y rows :math:`\mathsf D_y` of D are needed
+    (:data:`Y_BLOCK_DECOUPLED`), and the mobility there equals the one about
+    the origin identically in the configuration (:math:`\boldsymbol\Omega\parallel\mathbf c\parallel\hat y`),
+    so its derivatives do too. With :math:`\mathbf M = -\mathsf A^{-1}\mathsf D_y`,
+
+    .. math:: \partial\mathbf M = -\mathsf A^{-1}\,(\partial\mathsf A\,\mathbf M + \partial\mathsf D_y),
+
+    with the closed-form :math:`\partial\mathsf A`, :math:`\partial\mathsf D_y` of the generated
+    jets and one factorisation of :math:`\mathsf A` (its inverse determinant) per
+    configuration, shared by M and both derivatives: real arithmetic, no complex step.
+    Only :math:`\partial_{r_h}` of the alpha-column and :math:`\partial_\alpha` of the
+    r_h-column are formed (what the curl needs).
+    """
+    a = check_alpha(alpha, allow_one=False)
+    r = check_positive(r_h, "r_h")
+    lam = float(check_positive(ratio, "ratio")) if np.ndim(ratio) == 0 else None
+    if lam is None:
+        raise ValueError("ratio must be a scalar")
+    a, r = broadcast(alpha=a, r_h=r)
+    batch = a.shape
+    a, r = a.ravel(), r.ravel()
+    small = (np.sqrt((1.0 - a) * (1.0 + a)) / r) < _gen.K_SWITCH
+    conn = np.empty((4, a.size))
+    curl = np.empty((2, a.size))
+    cy = np.empty(a.size)
+    for fn, mask in ((_gen.jets_series, small), (_gen.jets_closed, ~small)):
+        idx = np.flatnonzero(mask)
+        whole = idx.size == a.size
+        for start in range(0, idx.size, CURL_CHUNK):
+            sub = slice(start, start + CURL_CHUNK) if whole else idx[start : start + CURL_CHUNK]
+            conn[:, sub], curl[:, sub], cy[sub] = _curl_chunk(a[sub], r[sub], lam, fn)
+    return (np.moveaxis(conn, 0, -1).reshape(batch + (2, 2)), np.moveaxis(curl, 0, -1).reshape(batch + (2,)),
+            cy.reshape(batch))

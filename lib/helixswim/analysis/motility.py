@@ -17,8 +17,20 @@ so that, by Green's theorem, a loop traversed *counter-clockwise* in the
 and :math:`\Delta\theta = \iint c_\theta\,dr_h\,d\alpha` (Eqs. ``deltaYA``,
 ``deltaTA``), with :math:`\theta` the right-handed rotation about :math:`\hat y`.
 
-Method: complex-step differentiation
-------------------------------------
+Method for RFT: closed-form derivatives and one real solve
+----------------------------------------------------------
+For exactly :class:`~helixswim.drag.RFT` on the helix (the solver's fast path),
+:func:`connection_and_curl` uses the closed-form resistance and deformation
+matrices and their partial derivatives (:mod:`helixswim.closed_form`), and
+:math:`\partial\mathbf M = -\mathsf R^{-1}(\partial\mathsf R\,\mathbf M + \partial\mathsf D)`
+on the (U_y, Omega_y) block about the centroid, with one factorisation per
+configuration shared by the connection and both derivatives: real arithmetic,
+no complex step, about 1 microsecond per configuration. ``tests/test_motility.py``
+compares it with the complex-step path (1e-9 of the curl's terms) and with
+central differences of the connection (1e-6).
+
+Method for other laws: complex-step differentiation
+---------------------------------------------------
 The whole pipeline (sampling the helix, the drag law, the 6x6 solve) is an
 analytic function of the configuration. Evaluated at
 :math:`(r_h + i h, \alpha)` it gives
@@ -74,7 +86,8 @@ from ..geometry import Helix
 from ..paper import parameters as P
 from ..quadrature import gauss_legendre, nodes_for_wavenumber
 from ..solver import admissible as solver_admissible
-from ..solver import connection, solve_shape, velocities
+from .. import closed_form
+from ..solver import _check_extent, _fast_path, _needed_nodes, connection, solve_shape, velocities
 from ..strokes import Loop
 from ..tools.cache import CORE, cached_arrays
 from ..tools.parallel import map_array_chunks
@@ -107,8 +120,8 @@ def _validate(alpha, rh):
     return check_helix_range(alpha, rh)
 
 
-def connection_and_curl(alpha, rh, *, drag=None):
-    r"""The connection and its curl (both motility maps) from two complex-step solves.
+def connection_and_curl(alpha, rh, *, drag=None, method="auto"):
+    r"""The connection and its curl (both motility maps): closed form for RFT, complex step otherwise.
 
     Parameters
     ----------
@@ -117,7 +130,14 @@ def connection_and_curl(alpha, rh, *, drag=None):
     rh : array_like
         In (0, inf).
     drag : DragLaw, optional
-        Defaults to ``RFT()``; must accept complex samples (see module notes).
+        Defaults to ``RFT()``; must accept complex samples (see module notes)
+        unless the closed form covers it.
+    method : {"auto", "closed_form", "complex_step"}
+        ``"auto"`` (default) uses :func:`helixswim.closed_form.connection_and_curl`
+        (closed-form R, D and their derivatives, one real 2 x 2 factorisation per
+        configuration) for exactly ``RFT`` on the helix, and the complex step through
+        the solver otherwise; ``"complex_step"`` always uses the general path (the
+        cross-check); ``"closed_form"`` requires the fast path.
 
     Returns
     -------
@@ -134,6 +154,17 @@ def connection_and_curl(alpha, rh, *, drag=None):
     """
     a, r = _validate(alpha, rh)
     drag = resolve_drag(drag)
+    if method not in ("auto", "closed_form", "complex_step"):
+        raise ValueError(f"method must be 'auto', 'closed_form' or 'complex_step'; got {method!r}")
+    shape = Helix(a, r)
+    fast = method != "complex_step" and _fast_path(shape, drag)
+    if method == "closed_form" and not fast:
+        raise ValueError(f"method='closed_form' needs exactly RFT (no subclasses); got {drag!r}")
+    if fast:
+        _needed_nodes(shape, drag)  # the supported range (k <= K_MAX) of connection, on every path
+        conn, curl, cy = closed_form.connection_and_curl(a, r, drag.ratio)
+        _check_extent(cy[..., None])  # and its extent (r_h <= R_MAX)
+        return conn, curl
     h_r = STEP * r
     # both perturbed batches in one solve: the solver buckets by node count.
     # (Contracting each batch with its one needed rate was measured slower:
@@ -242,8 +273,9 @@ def motility_map(alpha, rh, *, drag=None):
         \Delta\theta = \iint_V c_\theta\,dr_h\,d\alpha
 
     for a loop bounding V counter-clockwise in the :math:`(r_h,\alpha)` plane.
-    Computed by complex-step differentiation through the solver; accurate to
-    about 1e-10 relative to the map's local scale (see the module notes).
+    Computed from closed-form derivatives for exactly RFT, and by complex-step
+    differentiation through the solver for other laws; accurate to about 1e-10
+    relative to the map's local scale (see the module notes).
 
     References
     ----------
