@@ -405,3 +405,66 @@ def test_regularised_share_is_zero_when_nothing_is_regularised():
     smp = hs.Helix(*GEL).sample(x, w)
     assert np.all(SBT(n_modes=10).regularised_share(smp) == 0.0)  # n_c = 13: modes 0..9 are exact KRJ
     assert np.all(SBT(regularise=False, n_modes=16).regularised_share(smp) == 0.0)
+
+
+# --------------------------------------------------------------------------
+# issue 16: a map builds and checks each Galerkin operator once (SBT.masked)
+# --------------------------------------------------------------------------
+def _map_grid():
+    """Configurations of the SBT map domain, some rejected (touching coils at small alpha)."""
+    return np.meshgrid(np.geomspace(0.02, 0.98, 6), np.geomspace(0.1, 5.0, 5))
+
+
+def test_solve_admissible_matches_check_then_solve():
+    """One pass (masked law) == admissible() then an unchecked solve: same masks, connection to 1e-12.
+
+    1e-12 relative: the same operator and the same LU; only the batch composition of the
+    vectorised build differs (round-off of a few ulps, amplified by the condition of G).
+    """
+    aa, rr = _map_grid()
+    law = SBT()
+    ok_ref, edge_ref = motility.admissible(aa, rr, drag=law)
+    assert 0.3 < ok_ref.mean() < 1.0  # both kinds of configuration are present
+    sol, ok, edge = hs.solver.solve_admissible(hs.Helix(aa, rr), drag=law)
+    np.testing.assert_array_equal(ok, ok_ref)
+    np.testing.assert_array_equal(edge, edge_ref)
+    m = sol.mobility[..., [1, 4], :]
+    assert np.all(np.isnan(m[~ok]))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SBTRangeWarning)
+        ref = hs.connection(aa[ok], rr[ok], drag=law.unchecked())
+    scale = np.abs(ref).max(axis=(-1, -2), keepdims=True)
+    assert np.all(np.abs(m[ok] - ref) <= 1e-12 * scale)
+
+
+def test_map_builds_each_galerkin_matrix_once(monkeypatch):
+    """_connection_masked (the map's inner loop) builds the operator once per accepted-geometry configuration."""
+    aa, rr = _map_grid()
+    built = []
+    original = SBT.galerkin_matrix
+
+    def counting(self, samples):
+        built.append(int(np.prod(samples.r.shape[:-2], dtype=int)))
+        return original(self, samples)
+
+    monkeypatch.setattr(SBT, "galerkin_matrix", counting)
+    law = SBT()
+    _, ok, _ = motility._connection_masked(aa, rr, law)
+    n_once = sum(built)
+    # the geometric tests (curvature, gap) need no operator; every configuration passing them is built once
+    h = hs.Helix(aa, rr)
+    n = hs.quadrature.ladder_nodes(np.maximum(np.ravel(h.required_nodes()), law.min_nodes))
+    geometric = 0
+    for a, r, nn in zip(aa.ravel(), rr.ravel(), n):
+        x, w = gauss_legendre(int(nn))
+        kappa, d_min = hs.models.sbt.geometry_metrics(hs.Helix(a, r).sample(x, w, modes=False))
+        geometric += int((law.r_f * kappa < 1.0) & (d_min >= 3.0 * law.r_f))
+    assert n_once == geometric >= ok.sum() > 0
+
+
+def test_masked_law_is_not_a_new_cache_key():
+    """SBT.masked() leaves SBT().cache_key() alone (a class attribute), so cached SBT studies stay valid."""
+    law = SBT()
+    before = law.cache_key()
+    masked = law.masked()
+    assert law.cache_key() == before and not law._mask and masked._mask and not masked.check

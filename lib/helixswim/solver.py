@@ -62,6 +62,7 @@ __all__ = [
     "BodySolution",
     "solve_shape",
     "admissible",
+    "solve_admissible",
     "resistance_matrix",
     "deformation_forces",
     "velocities",
@@ -104,7 +105,13 @@ def _contract_rates(modes, rates):
     return terms.sum(axis=-3, keepdims=True)
 
 
-def _solve_chunk(samples, drag, rates, want_modes):
+def _solve_chunk(samples, drag, rates, want_modes, masked=False):
+    """Resistance, deformation forces and velocities of one chunk about the origin.
+
+    With ``masked`` (a law's :meth:`masked` copy, which returns NaN force densities for
+    what it rejects) configurations with a non-finite resistance matrix get NaN velocities
+    instead of entering the solve.
+    """
     fields = None
     if want_modes:
         fields = samples.modes if rates is None else _contract_rates(samples.modes, rates)
@@ -130,7 +137,13 @@ def _solve_chunk(samples, drag, rates, want_modes):
     res = 0.5 * (res + np.swapaxes(res, -1, -2))
     mob = None
     if want_modes:
-        mob = -_mobility_solve(res, dfm)
+        good = np.isfinite(res).all(axis=(-1, -2)) if masked else None
+        if good is None or good.all():
+            mob = -_mobility_solve(res, dfm)
+        else:
+            mob = np.full(dfm.shape, np.nan, dtype=np.result_type(res, dfm))
+            if good.any():
+                mob[good] = -_mobility_solve(res[good], dfm[good])
     return _about_origin(res, dfm, mob, c)
 
 
@@ -407,10 +420,22 @@ def solve_shape(shape: Shape, *, drag=None, rates=None, modes: bool = True, meth
             dfm = dfm.reshape(batch + (6, m_out))
             mob = mob.reshape(batch + (6, m_out))
         return BodySolution(res.reshape(batch + (6, 6)), dfm, mob)
-    # ---- general path: Gauss--Legendre quadrature ----
+    return _solve_quadrature(shape, drag, rates, modes, needed, workers_env)[0]
+
+
+def _solve_quadrature(shape, drag, rates, modes, needed, workers_env, masked=False):
+    """The general path of :func:`solve_shape`: Gauss--Legendre quadrature, chunks by node count.
+
+    With ``masked`` (``drag`` a law's ``masked()`` copy) rejected configurations come out NaN
+    and the second return value is the law's ``near_edge`` per configuration (flat); else None.
+    """
+    batch = shape.batch_shape
+    size = int(np.prod(batch, dtype=int))
+    m_out = 1 if rates is not None else len(shape.parameters)
     # outputs are allocated on the first chunk, with its dtype: a shape may hold
     # complex configurations (the complex-step derivatives of helixswim.analysis.motility)
     res = dfm = mob = None
+    edge = np.zeros(size, dtype=bool) if masked else None
     tasks = _tasks(needed)
 
     def run(task):
@@ -418,7 +443,9 @@ def solve_shape(shape: Shape, *, drag=None, rates=None, modes: bool = True, meth
         x, w = gauss_legendre(n)
         smp = shape.take(sub).sample(x, w, modes=modes)
         law = drag.take(sub, batch)  # per-configuration law parameters (e.g. wall heights)
-        return sub, _solve_chunk(smp, law, None if rates is None else rates[sub], modes)
+        if masked:
+            edge[sub] = law.near_edge(smp)
+        return sub, _solve_chunk(smp, law, None if rates is None else rates[sub], modes, masked)
 
     # chunks are independent and numpy releases the GIL in its kernels, so a
     # small thread pool overlaps them; results are identical to a serial loop
@@ -435,7 +462,51 @@ def solve_shape(shape: Shape, *, drag=None, rates=None, modes: bool = True, meth
     if modes:
         dfm = dfm.reshape(batch + (6, m_out))
         mob = mob.reshape(batch + (6, m_out))
-    return BodySolution(res.reshape(batch + (6, 6)), dfm, mob)
+    return BodySolution(res.reshape(batch + (6, 6)), dfm, mob), edge
+
+
+def solve_admissible(shape: Shape, *, drag=None):
+    r""":func:`solve_shape` where the law accepts the configuration, NaN elsewhere.
+
+    Parameters
+    ----------
+    shape : Shape
+    drag : DragLaw, optional
+
+    Returns
+    -------
+    solution : BodySolution
+        As :func:`solve_shape` (all modes), NaN for the configurations the law rejects.
+    ok, near_edge : ndarray of bool, the batch shape
+        As :func:`admissible`.
+
+    Notes
+    -----
+    A law with a ``masked()`` method (:meth:`helixswim.models.sbt.SBT.masked`) decides
+    admissibility inside its own force density, from the operator it builds for the solve:
+    each operator is built and checked once. Other laws are asked :func:`admissible` first
+    and solved, unchecked, where they accept.
+    """
+    drag = resolve_drag(drag)
+    batch = shape.batch_shape
+    masked = getattr(drag, "masked", None)
+    if masked is None or _fast_path(shape, drag):
+        ok, edge = admissible(shape, drag=drag)
+        idx = np.flatnonzero(ok.reshape(-1))
+        size, n_modes = int(np.prod(batch, dtype=int)), len(shape.parameters)
+        res = np.full((size, 6, 6), np.nan)
+        dfm = np.full((size, 6, n_modes), np.nan)
+        mob = np.full((size, 6, n_modes), np.nan)
+        if idx.size:
+            sol = solve_shape(shape.take(idx), drag=drag.unchecked())
+            res[idx], dfm[idx], mob[idx] = (np.reshape(x, (idx.size,) + x.shape[-2:])
+                                             for x in (sol.resistance, sol.deformation, sol.mobility))
+        shaped = (x.reshape(batch + x.shape[-2:]) for x in (res, dfm, mob))
+        return BodySolution(*shaped), ok, edge
+    law = masked()
+    sol, edge = _solve_quadrature(shape, law, None, True, _needed_nodes(shape, law), _threads(), masked=True)
+    ok = np.isfinite(sol.mobility).all(axis=(-1, -2)) & np.isfinite(sol.resistance).all(axis=(-1, -2))
+    return sol, ok, (edge.reshape(batch) & ok)
 
 
 # --------------------------------------------------------------------------

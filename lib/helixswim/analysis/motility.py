@@ -87,7 +87,7 @@ from ..paper import parameters as P
 from ..quadrature import gauss_legendre, nodes_for_wavenumber
 from ..solver import admissible as solver_admissible
 from .. import closed_form
-from ..solver import _check_extent, _fast_path, _needed_nodes, connection, solve_shape, velocities
+from ..solver import _check_extent, _fast_path, _needed_nodes, solve_admissible, solve_shape, velocities
 from ..strokes import Loop
 from ..tools.cache import CORE, cached_arrays
 from ..tools.parallel import map_array_chunks
@@ -430,15 +430,17 @@ def _connection_masked_chunked(alpha, rh, drag, executor=None):
 
 
 def _connection_masked(alpha, rh, drag):
-    """Connection where the law accepts the configuration, NaN elsewhere; with ``(ok, near_edge)``."""
+    """Connection where the law accepts the configuration, NaN elsewhere; with ``(ok, near_edge)``.
+
+    One pass (:func:`helixswim.solver.solve_admissible`): a law that can (SBT) decides
+    admissibility from the operator it builds for the solve, so nothing is built twice.
+    """
     alpha, rh = np.broadcast_arrays(np.asarray(alpha, float), np.asarray(rh, float))
-    out = np.full(alpha.shape + (2, 2), np.nan)
-    ok, marginal = admissible(alpha, rh, drag=drag)
-    if np.any(ok):
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RangeWarning)  # reported through ``near_edge``
-            out[ok] = connection(alpha[ok], rh[ok], drag=drag.unchecked())  # checked just above
-    return out, ok, marginal
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RangeWarning)  # reported through ``near_edge``
+        sol, ok, marginal = solve_admissible(Helix(alpha, rh), drag=drag)
+    out = sol.mobility[..., [1, 4], :]
+    return np.where(ok[..., None, None], out, np.nan), ok, marginal
 
 
 def circulation_map(drag=None, *, rh_edges=None, alpha_edges=None, n_gauss: int = 3, executor=None):

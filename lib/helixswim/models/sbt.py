@@ -631,6 +631,21 @@ class SBT(DragLaw):
         law.check = False
         return law
 
+    #: set on the copies made by :meth:`masked` only (a class attribute, so not part of cache keys)
+    _mask = False
+
+    def masked(self):
+        """A copy that marks what it rejects instead of raising: NaN force densities there.
+
+        Its force density decides :meth:`admissible` (curvature, gap, well-posed
+        operator) from the Galerkin matrix it builds for the solve, so a map
+        (:func:`helixswim.solver.solve_admissible`) builds each operator once
+        instead of once for the check and again for the solve.
+        """
+        law = self.unchecked()
+        law._mask = True
+        return law
+
     def near_edge(self, samples):
         """Boolean array B: configurations :meth:`check_range` warns about (r_f kappa > 1/3, gap < 4 r_f)."""
         kappa, d_min = geometry_metrics(samples)
@@ -773,9 +788,8 @@ class SBT(DragLaw):
         return out.reshape(batch + u.shape[-3:])
 
     def _solve(self, samples, u):
-        n_nodes = samples.s.size
-        n_modes, n_inner = self._sizes(n_nodes)
-        lay = _layout(n_nodes, n_modes, n_inner)
+        if self._mask:
+            return self._solve_masked(samples, u)
         g = self.galerkin_matrix(samples)
         if self.check and not np.all(self.well_posed(samples, g)):
             raise ValueError(
@@ -784,6 +798,28 @@ class SBT(DragLaw):
                 f"{self.spectral_floor():.3g}): coils too close or curvature too high for r_f = "
                 f"{self.r_f:g}; outside the range of slender-body theory"
             )
+        return self._apply_inverse(samples.s.size, g, u)
+
+    def _solve_masked(self, samples, u):
+        """:meth:`_solve` where :meth:`admissible` holds, NaN elsewhere; each operator built and checked once."""
+        batch = samples.r.shape[:-2]
+        uu = np.broadcast_to(u, batch + u.shape[-3:])
+        out = np.full(uu.shape, np.nan, dtype=np.result_type(samples.r, samples.t, uu, float))
+        kappa, d_min = geometry_metrics(samples)
+        ok = (self.r_f * kappa < CURV_REJECT) & (d_min >= GAP_REJECT * self.r_f)  # as in admissible
+        if np.any(ok):
+            sub = _take_samples(samples, ok)
+            g = self.galerkin_matrix(sub)
+            posed = self.well_posed(sub, g)  # the same matrix the solve uses
+            ok[ok] = posed
+            if np.any(posed):
+                out[ok] = self._apply_inverse(samples.s.size, g[posed], uu[ok])
+        return out
+
+    def _apply_inverse(self, n_nodes, g, u):
+        """Force density B + (M, 3, N) from the Galerkin matrices g and velocity fields u (one LU each)."""
+        n_modes, n_inner = self._sizes(n_nodes)
+        lay = _layout(n_nodes, n_modes, n_inner)
         # right-hand sides b_{a,m} = 8 pi mu int P_m u_a ds, all M fields at once
         pw = lay["p_out"] * lay["w"][:, None]  # (N, n)
         b = np.moveaxis(u @ pw, -3, -1)  # B + (3, n, M)
