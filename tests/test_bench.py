@@ -46,3 +46,56 @@ def test_run_benchmarks_ratio_and_errors(monkeypatch):
         assert key in out["machine"]
     assert out["library"]["version"]
     assert [c["name"] for c in bench.run_benchmarks(select="m.fast")["cases"]] == ["fast"]
+
+
+def _baseline_factory():
+    case = _case("base", units=2)
+    case.meta["plain_baseline"] = True
+    return case
+
+
+_baseline_factory.plain_baseline = True
+
+
+def test_every_case_reported_against_the_plain_baseline_of_the_same_run(monkeypatch):
+    factories = [("m.base", _baseline_factory),
+                 ("m.fast", lambda: _case("fast", units=100)),
+                 ("m.sbt", lambda: _case("sbt"))]  # no units: still gets its cost in baseline configurations
+    monkeypatch.setattr("helixswim.tools.benchmarks.registered", lambda: factories)
+    out = bench.run_benchmarks()
+    json.dumps(out)
+    base, fast, sbt = out["cases"]
+    per = base["per_unit_s"]
+    assert "vs_plain_baseline" not in base
+    assert fast["vs_plain_baseline"]["speedup_per_configuration"] == pytest.approx(per / fast["per_unit_s"])
+    assert sbt["vs_plain_baseline"]["baseline_configurations_per_run"] == pytest.approx(sbt["median_s"] / per)
+    assert "speedup_per_configuration" not in sbt["vs_plain_baseline"]
+    (ratio,) = out["ratios"]
+    assert (ratio["baseline"], ratio["library"]) == ("base", "fast")
+    # a selection still runs the baseline, so its ratio is always from the same run
+    sel = bench.run_benchmarks(select="m.fast")["cases"]
+    assert [c["name"] for c in sel] == ["base", "fast"] and "speedup_per_configuration" in sel[1]["vs_plain_baseline"]
+
+
+def test_registered_plain_baseline_is_the_quad_baseline():
+    from helixswim.tools import benchmarks
+
+    marked = [q for q, f in benchmarks.registered() if getattr(f, "plain_baseline", False)]
+    assert marked == ["helixswim.tools.benchmarks.core.baseline_quad"]
+
+
+def test_pin_blas_threads_re_executes_once_with_the_threads_set(monkeypatch):
+    calls = []
+    for var in (bench._PINNED_MARK, "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        monkeypatch.setenv(var, "x")  # recorded, so that the test's own changes are undone afterwards
+        monkeypatch.delenv(var)
+    monkeypatch.setenv("OMP_NUM_THREADS", "3")  # the caller's own choice is kept
+    bench.pin_blas_threads(["bench", "--case", "maps"], execv=lambda exe, args: calls.append(args))
+    (args,) = calls
+    assert args[1:] == ["-m", "helixswim", "bench", "--case", "maps"]
+    import os
+
+    assert os.environ["OPENBLAS_NUM_THREADS"] == "1" and os.environ["OMP_NUM_THREADS"] == "3"
+    assert bench.machine_info()["blas_threads_env"]["OPENBLAS_NUM_THREADS"] == "1"
+    # in the re-executed process (mark set) nothing happens
+    assert bench.pin_blas_threads(["bench"], execv=lambda *a: calls.append(a)) is False and len(calls) == 1

@@ -21,7 +21,7 @@ import json
 import sys
 
 from .paper import report
-from .tools.bench import check_arguments, run_benchmarks
+from .tools.bench import check_arguments, pin_blas_threads, run_benchmarks
 
 
 def _validate(args) -> int:
@@ -57,6 +57,8 @@ def _bench(args) -> int:
     except ValueError as exc:
         print(f"python -m helixswim bench: {exc}", file=sys.stderr)
         return 2
+    if args.argv is not None:
+        pin_blas_threads(args.argv)  # re-executes with OPENBLAS_NUM_THREADS=1 unless already pinned
 
     result = run_benchmarks(select=args.case, repeats=args.repeats, progress=sys.stderr if args.verbose else None,
                             trace_memory=not args.no_memory)
@@ -118,6 +120,8 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     """Entry point of ``python -m helixswim`` and of the ``helixswim`` script."""
     args = build_parser().parse_args(argv)
+    # the command line as given to this process (None when called from Python: no re-exec then)
+    args.argv = list(sys.argv[1:]) if argv is None else None
     return args.func(args)
 
 

@@ -17,7 +17,17 @@ JSON-ready dict:
   runs because tracing slows allocation;
 * speed ratios: a case whose ``meta["baseline_for"]`` names another case is a
   slow reference implementation of the same work, and the ratio of the two
-  per-unit times is reported;
+  per-unit times is reported. The plain baseline (the case whose factory has
+  ``plain_baseline = True``: one configuration at a time with
+  :func:`scipy.integrate.quad`) runs in every invocation, even with ``select``,
+  and every other case gets ``vs_plain_baseline``: its median in units of one
+  baseline configuration and, for cases counted in configurations, the speed-up
+  per configuration (also listed in ``ratios``), all from the same run;
+* BLAS threads: :func:`pin_blas_threads` (called by ``python -m helixswim
+  bench`` before numpy is loaded, through a re-exec of the process) sets
+  ``OPENBLAS_NUM_THREADS`` (and OMP/MKL) to 1 unless the caller set it; the
+  solver's own two threads then own the cores. The JSON reports the values in
+  force (``machine.blas_threads_env``);
 * the machine (platform, CPU count, Python, numpy and scipy versions, the BLAS
   numpy was built with, and the threadpoolctl report if that package happens
   to be installed) and the library version and source hash.
@@ -43,7 +53,7 @@ from ..solver import _threads
 from . import benchmarks
 from .cache import source_hash
 
-__all__ = ["machine_info", "time_case", "run_benchmarks", "check_arguments"]
+__all__ = ["machine_info", "time_case", "run_benchmarks", "check_arguments", "pin_blas_threads"]
 
 
 def check_arguments(output=None, repeats=None) -> None:
@@ -109,7 +119,34 @@ def machine_info() -> dict:
         "scipy": scipy.__version__,
         "blas": _blas_info(),
         "omp_num_threads": os.environ.get("OMP_NUM_THREADS"),
+        "blas_threads_env": {k: os.environ.get(k) for k in BLAS_THREAD_VARS},
+        "blas_threads_pinned_by": os.environ.get(_PINNED_MARK),
     }
+
+
+#: environment variables that fix the BLAS thread pools when set before numpy loads
+BLAS_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+#: set in the re-executed process, so that it does not re-execute again (and reports who pinned)
+_PINNED_MARK = "HELIXSWIM_BENCH_BLAS_PINNED"
+
+
+def pin_blas_threads(argv, *, threads: int = 1, execv=os.execv) -> bool:
+    """Re-execute ``python -m helixswim <argv>`` with the BLAS thread pools pinned, if not already.
+
+    OpenBLAS reads ``OPENBLAS_NUM_THREADS`` once, when numpy loads it, so the only
+    way to pin it without threadpoolctl (not a dependency, and not installed here)
+    is to set it at process start. Variables the caller already set are kept.
+    Returns False if nothing needed doing (already pinned); otherwise does not return.
+    """
+    if os.environ.get(_PINNED_MARK):
+        return False
+    env = dict(os.environ)
+    for var in BLAS_THREAD_VARS:
+        env.setdefault(var, str(int(threads)))
+    env[_PINNED_MARK] = "python -m helixswim bench (re-exec at process start)"
+    os.environ.update(env)
+    execv(sys.executable, [sys.executable, "-m", "helixswim", *argv])
+    return True  # pragma: no cover - only reached with a test double for execv
 
 
 def time_case(case, repeats=None, *, trace_memory: bool = True) -> dict:
@@ -191,8 +228,8 @@ def run_benchmarks(select=None, repeats=None, progress=None, *, trace_memory: bo
     """
     cases = []
     for qualname, factory in benchmarks.registered():
-        if select is not None and select not in qualname:
-            continue  # matched before set-up, which can itself be costly
+        if select is not None and select not in qualname and not getattr(factory, "plain_baseline", False):
+            continue  # matched before set-up, which can itself be costly; the plain baseline always runs
         start = time.perf_counter()
         try:
             case = factory()
@@ -208,17 +245,37 @@ def run_benchmarks(select=None, repeats=None, progress=None, *, trace_memory: bo
 
     by_name = {c["name"]: c for c in cases if "error" not in c}
     ratios = []
+
+    def ratio(base, lib):
+        return {
+            "baseline": base["name"],
+            "library": lib["name"],
+            "unit": base.get("unit"),
+            "baseline_per_unit_s": base["per_unit_s"],
+            "library_per_unit_s": lib["per_unit_s"],
+            "speedup": base["per_unit_s"] / lib["per_unit_s"],
+        }
+
     for c in by_name.values():
         target = c["meta"].get("baseline_for")
         if target and target in by_name and "per_unit_s" in c and "per_unit_s" in by_name[target]:
-            ratios.append({
-                "baseline": c["name"],
-                "library": target,
-                "unit": c.get("unit"),
-                "baseline_per_unit_s": c["per_unit_s"],
-                "library_per_unit_s": by_name[target]["per_unit_s"],
-                "speedup": c["per_unit_s"] / by_name[target]["per_unit_s"],
-            })
+            ratios.append(ratio(c, by_name[target]))
+    # every case against the plain baseline of this run (per configuration where the case counts them)
+    plain = next((c for c in by_name.values() if c["meta"].get("plain_baseline") and "per_unit_s" in c), None)
+    for c in cases:
+        if "error" in c or c is plain:
+            continue
+        if plain is None:
+            c["vs_plain_baseline"] = None
+            continue
+        per = plain["per_unit_s"]
+        entry = {"baseline": plain["name"], "baseline_per_configuration_s": per,
+                 "baseline_configurations_per_run": c["median_s"] / per}
+        if c.get("unit") == plain.get("unit") and "per_unit_s" in c:
+            entry["speedup_per_configuration"] = per / c["per_unit_s"]
+            if not any(r["baseline"] == plain["name"] and r["library"] == c["name"] for r in ratios):
+                ratios.append(ratio(plain, c))
+        c["vs_plain_baseline"] = entry
     return {
         "library": {"name": "helixswim", "version": __version__, "source_hash": source_hash()[:16]},
         "machine": machine_info(),

@@ -14,8 +14,8 @@
   1/6, 1/2 and 5/6 quantiles in each direction, so that small and large k are
   both represented). Its set-up checks that it agrees with
   :func:`helixswim.connection` to 1e-8 (relative to the largest entry of each
-  configuration's connection) and raises otherwise; the runner reports the
-  per-configuration speed ratio against ``connection_512``.
+  configuration's connection) and raises otherwise. It is the plain baseline:
+  the runner runs it every time and reports every other case against it.
 """
 
 from __future__ import annotations
@@ -124,7 +124,11 @@ def baseline_quad() -> BenchCase:
             "agreement_required": AGREEMENT,
             "units": alpha.size,
             "unit": "configuration",
-            "baseline_for": "connection_512",
+            "plain_baseline": True,
         },
         repeats=3,
     )
+
+
+#: the runner runs this case in every invocation and reports every other case against it
+baseline_quad.plain_baseline = True

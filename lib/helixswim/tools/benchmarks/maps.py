@@ -4,7 +4,8 @@ Two grids, the two of issue 16:
 
 * ``issue``: alpha uniform in [0.05, 0.98], r_h log-uniform in [0.03, 2];
 * ``readme``: the grid of :mod:`.core` (alpha cell midpoints of (0, 1), r_h
-  log-uniform in [0.005, 10], wavenumbers up to 200).
+  log-uniform in [0.005, 10], wavenumbers up to 200); its case keeps the plain
+  name ``connection + both motility maps 512x512``, which the report page reads.
 
 For exactly ``RFT`` the connection and both maps come from the closed-form
 R, D and their derivatives with one real 2 x 2 factorisation per
@@ -69,7 +70,8 @@ def maps_512_issue_grid():
 @bench_case
 def maps_512_readme_grid():
     """Connection plus both motility maps on the README's 512^2 grid (r_h from 0.005)."""
-    return _case("connection + both motility maps 512x512 (readme grid)", "readme", connection_and_curl, N_GRID,
+    # the name the report page reads (book/report.ipynb): the grid of connection_512
+    return _case("connection + both motility maps 512x512", "readme", connection_and_curl, N_GRID,
                  "closed-form dR, dD; one real 2x2 factorisation per configuration", 5)
 
 
