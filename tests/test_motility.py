@@ -252,3 +252,24 @@ def test_connection_and_curl_method_choice():
         connection_and_curl(0.5, 1e-4)
     with pytest.raises(ValueError, match="rh"):
         connection_and_curl(0.5, 1e13)
+
+
+def test_area_integral_evaluates_no_configuration_twice(monkeypatch):
+    """The refinement reuses what it computed: no (r_h, alpha) point reaches the curl twice (issue 16)."""
+    from helixswim.analysis import motility
+
+    seen = []
+    original = motility.connection_and_curl
+
+    def recording(alpha, rh, **kw):
+        seen.append(np.stack(np.broadcast_arrays(alpha, rh), axis=-1).reshape(-1, 2))
+        return original(alpha, rh, **kw)
+
+    monkeypatch.setattr(motility, "connection_and_curl", recording)
+    loop = _ellipse(0.3, 0.1, 0.5, 0.2, 0.3)
+    got = np.array(motility.area_integral(loop, rtol=1e-10))
+    pts = np.concatenate(seen)
+    assert len(seen) >= 3  # the refinement did run
+    assert np.unique(pts, axis=0).shape[0] == pts.shape[0]
+    line = np.array(hs.net_displacement(loop))
+    assert np.all(np.abs(line - got) <= 1e-6 * np.abs(line).max())

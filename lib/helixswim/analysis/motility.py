@@ -331,24 +331,48 @@ def area_integral(loop, *, drag=None, rtol: float = 1e-10, n_max: int = 2048):
     The t-integral is periodic (trapezoidal rule, spectrally convergent) and the
     lambda-integral smooth (Gauss--Legendre); each is doubled until doubling
     it changes the result by less than ``rtol`` (the estimate returned is the
-    one both doublings confirmed).
+    one both doublings confirmed). The apex c is the centroid of the first 64
+    samples for every refinement, so a doubled t-rule reuses the curl at the
+    samples it shares with the coarser one, and no estimate is computed twice.
     """
 
     if not isinstance(loop, Loop):
         raise ValueError(f"loop must be a helixswim Loop; got {type(loop).__name__}")
 
-    def estimate(n, n_lam):
+    # one apex for every refinement (the centroid of the first samples; any point of the
+    # convex domain would do), so that the loop samples of 2n times contain those of n
+    # exactly (t = T j / n is bit-for-bit T 2j / 2n) and their curl values are reused
+    _, rh0, al0, _, _ = loop.sample(64)
+    cr, ca = rh0.mean(), al0.mean()
+    curls, results = {}, {}
+
+    def curl_at(n, n_lam, lam):
+        """Curl at the cone points (n_lam, n, 2), from the n/2 samples' values where they exist."""
         _, rh, al, rd, ad = loop.sample(n)
-        cr, ca = rh.mean(), al.mean()
-        jac = (rh - cr) * ad - (al - ca) * rd  # (p - c) x p'
+        half = curls.get((n // 2, n_lam)) if n % 2 == 0 else None
+        cols = slice(1, None, 2) if half is not None else slice(None)
+        pts_r = cr + lam[:, None] * (rh[cols] - cr)[None, :]
+        pts_a = ca + lam[:, None] * (al[cols] - ca)[None, :]
+        _, new = connection_and_curl(pts_a, pts_r, drag=drag)
+        if half is None:
+            curl = new
+        else:
+            curl = np.empty((n_lam, n, 2))
+            curl[:, 0::2], curl[:, 1::2] = half, new
+        curls[n, n_lam] = curl
+        return curl, rh, al, rd, ad
+
+    def estimate(n, n_lam):
+        if (n, n_lam) in results:  # the refinement re-asks for the estimate it just made
+            return results[n, n_lam]
         x, w = gauss_legendre(n_lam)
         lam, wl = 0.5 * (x + 1.0), 0.5 * w
-        pts_r = cr + lam[:, None] * (rh - cr)[None, :]
-        pts_a = ca + lam[:, None] * (al - ca)[None, :]
-        _, curl = connection_and_curl(pts_a, pts_r, drag=drag)
+        curl, rh, al, rd, ad = curl_at(n, n_lam, lam)
+        jac = (rh - cr) * ad - (al - ca) * rd  # (p - c) x p'
         weight = (wl * lam)[:, None] * jac[None, :] * (loop.period / n)
         vals = np.einsum("ij,ijc->c", weight, curl)
         scale = np.einsum("ij,ijc->c", np.abs(weight), np.abs(curl)).max()
+        results[n, n_lam] = vals, scale
         return vals, scale
 
     # refine the loop samples and the radial nodes independently (the radial
