@@ -75,6 +75,7 @@ def test_every_case_reported_against_the_plain_baseline_of_the_same_run(monkeypa
     # a selection still runs the baseline, so its ratio is always from the same run
     sel = bench.run_benchmarks(select="m.fast")["cases"]
     assert [c["name"] for c in sel] == ["base", "fast"] and "speedup_per_configuration" in sel[1]["vs_plain_baseline"]
+    assert bench.run_benchmarks(select="no-such-case")["cases"] == []  # nothing selected: nothing runs
 
 
 def test_registered_plain_baseline_is_the_quad_baseline():

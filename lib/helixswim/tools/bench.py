@@ -19,7 +19,7 @@ JSON-ready dict:
   slow reference implementation of the same work, and the ratio of the two
   per-unit times is reported. The plain baseline (the case whose factory has
   ``plain_baseline = True``: one configuration at a time with
-  :func:`scipy.integrate.quad`) runs in every invocation, even with ``select``,
+  :func:`scipy.integrate.quad`) runs whenever any case does, also with ``select``,
   and every other case gets ``vs_plain_baseline``: its median in units of one
   baseline configuration and, for cases counted in configurations, the speed-up
   per configuration (also listed in ``ratios``), all from the same run;
@@ -227,9 +227,12 @@ def run_benchmarks(select=None, repeats=None, progress=None, *, trace_memory: bo
         instead of timings), ``ratios`` and ``process_max_rss_mib``.
     """
     cases = []
-    for qualname, factory in benchmarks.registered():
-        if select is not None and select not in qualname and not getattr(factory, "plain_baseline", False):
-            continue  # matched before set-up, which can itself be costly; the plain baseline always runs
+    every = benchmarks.registered()
+    # matched before set-up, which can itself be costly; the plain baseline runs whenever anything does
+    chosen = [(q, f) for q, f in every if select is None or select in q]
+    if chosen:
+        chosen = [(q, f) for q, f in every if (q, f) in chosen or getattr(f, "plain_baseline", False)]
+    for qualname, factory in chosen:
         start = time.perf_counter()
         try:
             case = factory()
