@@ -9,7 +9,10 @@ configuration. :mod:`helixswim._rft_closed_codegen` derives them with sympy
 plain-numpy module :mod:`helixswim._rft_closed_generated`; this module
 validates input, evaluates it, and assembles the matrices in the solver's
 conventions (:mod:`helixswim.solver`). :func:`helixswim.solve_shape` uses it
-automatically for exactly ``Helix`` under exactly ``RFT``.
+automatically for exactly ``Helix`` under exactly ``RFT``, and
+:func:`connection_and_curl` gives the connection with both motility maps from
+the derivatives of the (U_y, Omega_y) block and one real 2 x 2 factorisation
+per configuration (used by :func:`helixswim.analysis.motility.connection_and_curl`).
 """
 
 from __future__ import annotations

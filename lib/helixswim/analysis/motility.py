@@ -25,7 +25,7 @@ matrices and their partial derivatives (:mod:`helixswim.closed_form`), and
 :math:`\partial\mathbf M = -\mathsf R^{-1}(\partial\mathsf R\,\mathbf M + \partial\mathsf D)`
 on the (U_y, Omega_y) block about the centroid, with one factorisation per
 configuration shared by the connection and both derivatives: real arithmetic,
-no complex step, about 1 microsecond per configuration. ``tests/test_motility.py``
+no complex step (timed by ``python -m helixswim bench --case maps``). ``tests/test_motility.py``
 compares it with the complex-step path (1e-9 of the curl's terms) and with
 central differences of the connection (1e-6).
 
