@@ -12,7 +12,11 @@ these checks run in a second. Executing them is nbmake's job (``make test``).
   in a loop, are matched as patterns: each must match a key the markdown uses);
 * every figure is glued with ``display=False`` and closed in the same cell,
   so it appears once on the page (chapter 4 once showed each figure twice);
-* the code cells are formatted by ruff at 80 columns (so they fit the column).
+* the code cells are formatted by ruff at 80 columns (so they fit the column);
+* no chapter reads a constant (an UPPER_CASE name) from a claims module: the
+  parameters and grids a chapter shares with its claims live in
+  :mod:`helixswim.paper.parameters` or in the analysis module that owns the
+  computation, and both import them from there (issue 11).
 """
 
 from __future__ import annotations
@@ -179,6 +183,45 @@ def test_every_figure_is_glued_once_and_closed(name):
                 assert disp == "False", f"{name}: figure {key!r} must be glued with display=False"
                 assert ast.unparse(call.args[1]) in closed, f"{name}: figure {key!r} is glued but not closed"
     assert glued == figure_keys, f"{name}: glue:figure keys without a glued figure: {sorted(figure_keys - glued)}"
+
+
+def claims_constants(cells) -> list[str]:
+    """UPPER_CASE names a list of cells reads from ``helixswim.paper.claims`` modules (empty if none)."""
+    found, aliases = [], set()
+    trees = [(c.get("id"), _tree(c)) for c in cells if c["cell_type"] == "code"]
+    for cid, tree in trees:  # a module imported in one cell is used in the next ones
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("helixswim.paper.claims"):
+                for a in node.names:
+                    if a.name.isupper():
+                        found.append(f"{cid}: from {node.module} import {a.name}")
+                    else:
+                        aliases.add(a.asname or a.name)
+            elif isinstance(node, ast.Import):
+                aliases |= {a.asname for a in node.names if a.name.startswith("helixswim.paper.claims") and a.asname}
+    for cid, tree in trees:
+        for node in ast.walk(tree):
+            if (isinstance(node, ast.Attribute) and node.attr.isupper() and isinstance(node.value, ast.Name)
+                    and node.value.id in aliases):
+                found.append(f"{cid}: {node.value.id}.{node.attr}")
+    return found
+
+
+def test_no_constants_from_the_claims(name):
+    found = claims_constants(_load(name)["cells"])
+    assert not found, (f"{name} reads constants from a claims module (move them to paper.parameters or the "
+                       f"analysis studies module, and import them from there): {found}")
+
+
+def test_claims_constants_checker_can_fail(name):
+    if name != NOTEBOOKS[0]:
+        pytest.skip("the checker is tested once")
+    bad = [{"cell_type": "code", "id": "a", "source": "from helixswim.paper.claims import symmetry as c4"},
+           {"cell_type": "code", "id": "b", "source": "from helixswim.paper.claims.sbt import PHASES"},
+           {"cell_type": "code", "id": "c", "source": "x = c4.CONICAL_PHIS"}]
+    good = [{"cell_type": "code", "id": "d", "source": "from helixswim.paper.claims import registered\nregistered()"}]
+    assert claims_constants(bad) == ["b: from helixswim.paper.claims.sbt import PHASES", "c: c4.CONICAL_PHIS"]
+    assert claims_constants(good) == []
 
 
 def _ruff():

@@ -19,7 +19,13 @@ from ..strokes import net_displacement
 from ..tools.cache import cached_arrays
 from .optimal import fourier_loop, gel_comparison
 
-__all__ = ["OPTIMAL_CASES", "convergence_study", "rft_limit_study", "optimal_strokes_rft_vs_sbt"]
+__all__ = ["OPTIMAL_CASES", "PHASES", "ALPHA_MIN_SBT", "convergence_study", "rft_limit_study",
+           "optimal_strokes_rft_vs_sbt"]
+
+#: phases of chapter 5's SBT scan of the gel loop (the maxima of Fig. 3 under SBT), shared with its claims
+PHASES = np.linspace(0.0, 2 * np.pi, 97)[:-1]
+#: lowest alpha of the SBT integration domains of sect. 4.2: the coils of tighter helices touch (at the gel's r_f)
+ALPHA_MIN_SBT = 0.15
 
 #: chapter 3's cases of :func:`helixswim.analysis.optimal.gel_comparison`, in display order
 OPTIMAL_CASES = ("gel", "dY-perimeter", "dtheta-perimeter", "dY-work", "dtheta-work", "dY-zero-rotation")

@@ -44,7 +44,13 @@ from ..tools import cache
 
 __all__ = ["nearwall_displacements", "offaxis_trajectory", "sediment_and_swim", "conical_net_motion",
            "NEARWALL_GAP", "nearwall_min_height", "nearwall_eps_coefficients", "offaxis_first_period",
-           "archimedes_sensitivity"]
+           "archimedes_sensitivity", "NEARWALL_SWEEP_HEIGHTS", "CONICAL_PHIS"]
+
+#: initial heights h_c of the near-wall sweep of Fig. 6 (sect. 5.1.1), shared by chapter 4 and its claims;
+#: the two lowest lie below :func:`nearwall_min_height` and are shown apart
+NEARWALL_SWEEP_HEIGHTS = np.array([0.16, 0.2, 0.3, 0.45, 0.7, 1.2, 2.0])
+#: phases of the conical-helix sweep of Fig. 9 (sect. 5.3), shared by chapter 4 and its claims
+CONICAL_PHIS = np.linspace(0.0, 2 * np.pi, 13)[:-1]
 
 #: least distance from the wall, in filament radii, at which the near-wall law is used for a claim:
 #: zeta_y's pole sits at e r_f / 2 = 1.36 r_f and the law needs r_f << h (module nearwall)

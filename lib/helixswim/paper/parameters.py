@@ -37,6 +37,10 @@ GEL_STROKE = MappingProxyType(dict(alpha_bar=0.903, d_alpha=0.047, rh_bar=0.077,
 #: Fig. 6 and of Fig. 7 (sect. 5.1), "the effective radius of the gel swimmer".
 R_F = 0.0375
 
+#: Relative accuracy of resistive force theory, O(1/log(ell/r_f)) at the gel's r_f (sect. 2.3, after
+#: Eq. (8)): the tolerance of comparisons between RFT and the experiment.
+RFT_ACCURACY = 1.0 / math.log(1.0 / R_F)
+
 #: Drag anisotropy zeta_perp / zeta_par of slender filaments (sect. 2.3, after
 #: Eq. (8), and the appendix, which lists the connection at this ratio).
 DRAG_RATIO = 2.0
@@ -89,6 +93,7 @@ QUOTED_ARCHIMEDES = 0.058
 __all__ = [
     "GEL_STROKE",
     "R_F",
+    "RFT_ACCURACY",
     "DRAG_RATIO",
     "GEL_PHASE",
     "CONE_XI",

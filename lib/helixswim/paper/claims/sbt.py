@@ -13,15 +13,12 @@ import numpy as np
 from ...analysis import rigid_helix
 from ...analysis.motility import domain_integral
 from ...analysis.phase import phase_scan
+from ...analysis.sbt_studies import ALPHA_MIN_SBT, PHASES
 from ...drag import RFT
 from ...models.sbt import SBT
 from .. import parameters as PP
 from . import Claim, claim
 
-#: phases of the scan used for the maxima of Fig. fig:phi
-PHASES = np.linspace(0.0, 2 * np.pi, 97)[:-1]
-#: lowest alpha of the SBT integration domains: the coils of tighter helices touch (at the gel's r_f)
-ALPHA_MIN_SBT = 0.15
 
 
 def _status(value, expected, rel):

@@ -13,53 +13,37 @@ from html import escape
 
 import numpy as np
 
-from ...analysis.phase import phase_scan
+from ...analysis.smallradius_studies import (
+    K_GRID,
+    PHASE_MODELS,
+    RATIOS,
+    eps_scaling,
+    phase_maxima,
+    phase_results,
+    solver_coefficients,
+)
 from ...drag import RFT
 from ...models import _smallamp_generated as G
 from ...models.smallradius import (
-    scaled_gel_loop,
     small_radius_terms,
     solver_expansion,
     wavenumber_along,
 )
 from ...strokes import gel_loop, net_displacement
 from .. import parameters as PP
-from ..parameters import R_F
+from ..parameters import R_F, RFT_ACCURACY
 from ..printed import smallamp as P
 from . import Claim, claim
 
-#: wavenumbers at which printed, derived and solver are compared
-K_GRID = np.linspace(0.5, 20.0, 60)
-#: drag ratios zeta_perp / zeta_par used in the comparisons
-RATIOS = (2.0, 1.0, 3.7)
 #: solver-vs-expansion agreement required (the extraction reaches ~1e-9; see tests)
 SOLVER_RTOL = 1e-6
 #: a printed expression "differs" if its relative error exceeds this
 PRINT_RTOL = 1e-8
-#: phases of the fig:phi scan
-PHIS = np.linspace(0.0, 2 * np.pi, 64, endpoint=False)
-#: models of the phase figure: key of strokes.MODELS -> label
-PHASE_MODELS = {
-    "full": "full solver",
-    "small_radius": "derived, k from alphasmall",
-    "small_radius_exact_k": "derived, k exact",
-    "printed": "printed, k from alphasmall",
-    "printed_exact_k": "printed, k exact",
-}
 
 
 def _rel(a, b):
     """Largest |a - b| relative to the largest |b| (b: the reference)."""
     return float(np.max(np.abs(np.asarray(a) - np.asarray(b))) / max(np.max(np.abs(b)), 1e-300))
-
-
-@lru_cache(maxsize=None)
-def solver_coefficients(ratio: float, rho_dot: float, k_dot: float):
-    """eps-coefficients of the full solver at :data:`K_GRID` (rho = 1), all quantities."""
-    out = {}
-    for q in ("velocities", "deformation", "resistance"):
-        out.update(solver_expansion(K_GRID, quantity=q, rho=1.0, rho_dot=rho_dot, k_dot=k_dot, drag=RFT(ratio)))
-    return out
 
 
 def _printed_numeric(ratio, rd, kd):
@@ -251,11 +235,6 @@ def order_eps_exact_derivative() -> Claim:
     )
 
 
-def eps_scaling(eps, ratio=2.0):
-    """Full-solver net displacement of :func:`scaled_gel_loop` (phi = 0) at each eps, shape (len(eps), 2)."""
-    return np.array([net_displacement(scaled_gel_loop(e), drag=RFT(ratio), rtol=1e-10) for e in eps])
-
-
 @claim("eps-cubed")
 def eps_cubed_scaling() -> Claim:
     """Net displacement is proportional to eps^3."""
@@ -306,20 +285,10 @@ def isotropic_no_translation() -> Claim:
     )
 
 
-@lru_cache(maxsize=None)
-def phase_results():
-    """fig:phi: (dY, dtheta) over :data:`PHIS` for every model of :data:`PHASE_MODELS`."""
-    return {m: phase_scan(PHIS, model=m) for m in PHASE_MODELS}
-
-
 #: the paper's quoted maxima (sec:smallamp, below Fig. fig:phi) and the experiment (Mourran et al. 2017)
 PAPER_MAX_DY, PAPER_MAX_DTHETA, EXPERIMENT_DTHETA = PP.QUOTED_MAX_DY, PP.QUOTED_MAX_DTHETA, PP.QUOTED_EXPERIMENT_DTHETA
 #: tolerance on the quoted maxima: half a unit of the last digit printed
 MAX_TOL = 0.0005
-
-
-def phase_maxima():
-    return {m: (np.abs(v[:, 0]).max(), np.abs(v[:, 1]).max()) for m, v in phase_results().items()}
 
 
 def _phase_claim(col, paper, model, cid, label, expected="holds"):
@@ -381,10 +350,6 @@ def phase_max_dy_full() -> Claim:
 def phase_max_dtheta_full() -> Claim:
     """Maximum |dtheta| of Fig. 3 from the full solver."""
     return _phase_claim(1, PAPER_MAX_DTHETA, "full", "phi-max-dtheta-full", "|dtheta| (rad)", expected="differs")
-
-
-#: RFT's relative accuracy, O(1/log(ell/r_f)) with the gel's r_f (sec:Kinematics, sec:symmetry)
-RFT_ACCURACY = 1.0 / np.log(1.0 / R_F)
 
 
 @claim("phi-experiment")

@@ -18,7 +18,9 @@ from __future__ import annotations
 import numpy as np
 
 from ...analysis.symmetry_studies import (
+    CONICAL_PHIS,
     NEARWALL_GAP,
+    NEARWALL_SWEEP_HEIGHTS,
     archimedes_sensitivity,
     conical_net_motion,
     nearwall_displacements,
@@ -34,10 +36,6 @@ from ..parameters import R_F
 from ..printed import symmetry as P
 from . import Claim, claim
 
-#: initial heights of the near-wall sweep shared with chapter 4
-NEARWALL_HEIGHTS = np.array([0.16, 0.2, 0.3, 0.45, 0.7, 1.2, 2.0])
-#: phases of the conical-helix sweep shared with chapter 4
-CONICAL_PHIS = np.linspace(0.0, 2 * np.pi, 13)[:-1]
 RF = R_F
 #: wavenumbers at which the near-wall errata are confirmed
 WALL_K = (1.5, 4.0, 7.3)
@@ -51,7 +49,7 @@ WALL_PRINT_RTOL = 0.1
 
 
 def _sweep():
-    return nearwall_displacements(NEARWALL_HEIGHTS, r_f=RF, rtol=1e-7, check=True)
+    return nearwall_displacements(NEARWALL_SWEEP_HEIGHTS, r_f=RF, rtol=1e-7, check=True)
 
 
 def _valid_split(d):
