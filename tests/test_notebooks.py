@@ -13,6 +13,9 @@ these checks run in a second. Executing them is nbmake's job (``make test``).
 * every figure is glued with ``display=False`` and closed in the same cell,
   so it appears once on the page (chapter 4 once showed each figure twice);
 * the code cells are formatted by ruff at 80 columns (so they fit the column);
+* no markdown cell of a chapter types a number of the paper's gel stroke
+  (0.903, 0.047, 0.077, 0.026) or its r_f (0.0375): they are glued from
+  :mod:`helixswim.paper.parameters`, their one source;
 * no chapter reads a constant (an UPPER_CASE name) from a claims module: the
   parameters and grids a chapter shares with its claims live in
   :mod:`helixswim.paper.parameters` or in the analysis module that owns the
@@ -183,6 +186,32 @@ def test_every_figure_is_glued_once_and_closed(name):
                 assert disp == "False", f"{name}: figure {key!r} must be glued with display=False"
                 assert ast.unparse(call.args[1]) in closed, f"{name}: figure {key!r} is glued but not closed"
     assert glued == figure_keys, f"{name}: glue:figure keys without a glued figure: {sorted(figure_keys - glued)}"
+
+
+#: the paper's inputs that prose must glue, never type (GEL_STROKE and R_F of paper.parameters)
+_TYPED_INPUTS = re.compile(r"(?<![\d.])0\.(?:903|047|077|026|0375)(?!\d)")
+
+
+def typed_inputs(text: str) -> list[str]:
+    """The gel-stroke and r_f literals typed in a markdown text (empty if none)."""
+    return _TYPED_INPUTS.findall(text)
+
+
+def test_markdown_glues_the_paper_inputs(name):
+    if name not in CHAPTERS:
+        pytest.skip(f"{name} is not a chapter")
+    found = {c["id"]: typed_inputs(_source(c)) for c in _load(name)["cells"] if c["cell_type"] == "markdown"}
+    found = {k: v for k, v in found.items() if v}
+    assert not found, (f"{name}: markdown types the gel stroke or r_f (glue them from paper.parameters): {found}")
+
+
+def test_typed_inputs_checker_can_fail(name):
+    if name != NOTEBOOKS[0]:
+        pytest.skip("the checker is tested once")
+    assert typed_inputs(r"with $\bar\alpha=0.903$ and $r_f=0.0375$.") == ["0.903", "0.0375"]
+    assert typed_inputs("radius 0.026, and (0.077)") == ["0.026", "0.077"]
+    # other numbers that contain the digits are not these inputs
+    assert typed_inputs("10.903, 0.0471, 0.2600, 0.03750 and {glue:text}`ch2-gel-d_rh`") == []
 
 
 def claims_constants(cells) -> list[str]:
