@@ -12,15 +12,15 @@ import warnings
 import numpy as np
 
 from ..drag import RFT
-from ..models.sbt import SBT, SBTRangeWarning
+from ..models.sbt import SBT, SBTRangeWarning, helix_regularised_share
 from ..paper import parameters as P
 from ..solver import connection, resistance_matrix
 from ..strokes import net_displacement
 from ..tools.cache import cached_arrays
 from .optimal import fourier_loop, gel_comparison
 
-__all__ = ["OPTIMAL_CASES", "PHASES", "ALPHA_MIN_SBT", "convergence_study", "rft_limit_study",
-           "optimal_strokes_rft_vs_sbt"]
+__all__ = ["OPTIMAL_CASES", "PHASES", "ALPHA_MIN_SBT", "REGULARISED_CASES", "convergence_study",
+           "rft_limit_study", "optimal_strokes_rft_vs_sbt", "regularised_share_study"]
 
 #: phases of chapter 5's SBT scan of the gel loop (the maxima of Fig. 3 under SBT), shared with its claims
 PHASES = np.linspace(0.0, 2 * np.pi, 97)[:-1]
@@ -132,3 +132,34 @@ def optimal_strokes_rft_vs_sbt(r_f: float = P.R_F):
     return OPTIMAL_CASES, cached_arrays("optimal_sbt", parts, compute)["table"]
 
 
+#: helices (alpha, r_h) at which chapter 5 measures the regularised share: the gel's mean shape, then
+#: ever tighter coils and stronger curvature (the cases of the SBT module docstring)
+REGULARISED_CASES = ((P.GEL_STROKE["alpha_bar"], P.GEL_STROKE["rh_bar"]), (0.3, 0.2), (0.2, 0.15), (0.5, 0.06))
+
+
+def regularised_share_study(configs=REGULARISED_CASES, *, r_f: float = P.R_F):
+    """Share of the SBT force density carried by the regularised Legendre modes, helix by helix.
+
+    Parameters
+    ----------
+    configs : sequence of (alpha, r_h)
+        Helices; each must be inside SBT's range (a ``ValueError`` says why not).
+    r_f : float
+        Filament radius of the law ``SBT(r_f=r_f)``.
+
+    Returns
+    -------
+    dict
+        ``alpha``, ``rh``: the helices; ``share``: :func:`helixswim.models.sbt.helix_regularised_share`
+        (relative L2 norm, worst of the rigid and deformation fields); ``marginal``: True where the
+        call warned that the helix is near the edge of SBT's range (:class:`SBTRangeWarning`).
+    """
+    law = SBT(r_f=r_f)
+    cfg = np.asarray(configs, dtype=float).reshape(-1, 2)
+    share, marginal = np.empty(len(cfg)), np.zeros(len(cfg), dtype=bool)
+    for i, (a, r) in enumerate(cfg):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", SBTRangeWarning)
+            share[i] = float(helix_regularised_share(a, r, law))
+        marginal[i] = any(issubclass(w.category, SBTRangeWarning) for w in caught)
+    return {"alpha": cfg[:, 0], "rh": cfg[:, 1], "share": share, "marginal": marginal}

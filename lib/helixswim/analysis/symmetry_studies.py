@@ -44,7 +44,8 @@ from ..tools import cache
 
 __all__ = ["nearwall_displacements", "offaxis_trajectory", "sediment_and_swim", "conical_net_motion",
            "NEARWALL_GAP", "nearwall_min_height", "nearwall_eps_coefficients", "offaxis_first_period",
-           "archimedes_sensitivity", "NEARWALL_SWEEP_HEIGHTS", "CONICAL_PHIS"]
+           "archimedes_sensitivity", "NEARWALL_SWEEP_HEIGHTS", "CONICAL_PHIS", "nearwall_sweep_summary",
+           "nearwall_pole"]
 
 #: initial heights h_c of the near-wall sweep of Fig. 6 (sect. 5.1.1), shared by chapter 4 and its claims;
 #: the two lowest lie below :func:`nearwall_min_height` and are shown apart
@@ -186,6 +187,58 @@ def nearwall_min_height(*, r_f: float = P.R_F, gap: float = NEARWALL_GAP, rh_max
     gap = float(check_positive(gap, "gap"))
     top = P.GEL_STROKE["rh_bar"] + P.GEL_STROKE["d_rh"] if rh_max is None else float(check_positive(rh_max, "rh_max"))
     return gap * r_f + top
+
+
+def nearwall_pole() -> float:
+    r"""Gap at which the wall-normal coefficient :math:`\zeta_y = 4\pi\mu/(\Lambda - 1)` has its pole, in r_f.
+
+    :math:`\Lambda = \log(2h/r_f) = 1` at :math:`h = e\,r_f/2` (Eqs. (38)-(40) of the paper).
+    """
+    return float(np.e / 2)
+
+
+def nearwall_sweep_summary(sweep: dict, *, r_f: float = P.R_F, gap: float = NEARWALL_GAP, free=None) -> dict:
+    r"""The numbers chapter 4 quotes about the near-wall sweep, split at the law's least valid height.
+
+    Parameters
+    ----------
+    sweep : dict
+        From :func:`nearwall_displacements` (``h``, ``dY``, ``dtheta``), for the gel stroke.
+    r_f, gap : float
+        Filament radius, and the least distance from the wall in r_f at which the law is used
+        (:func:`nearwall_min_height`).
+    free : (float, float), optional
+        Free-space :math:`(\Delta Y, \Delta\theta)`; adds ``free_excess`` (percent by which
+        :math:`|\Delta Y|` at the largest height exceeds it).
+
+    Returns
+    -------
+    dict
+        ``h_min`` (:func:`nearwall_min_height`), ``gap``, ``pole`` (:func:`nearwall_pole`),
+        ``rh_max`` (largest helix radius of the gel stroke), ``h_valid_low`` (lowest valid
+        height), ``h_high`` (largest height), ``dtheta_high``, ``dtheta_valid_low`` (|dtheta|
+        there), ``h_invalid`` (the invalid heights, as text), ``dY_max`` and ``h_dY_max``
+        (largest |dY| over the whole sweep and where), and ``free_excess`` if ``free`` is given.
+
+    Raises
+    ------
+    ValueError
+        If no height of the sweep is valid, or ``r_f`` or ``gap`` is not positive.
+    """
+    h_min = nearwall_min_height(r_f=r_f, gap=gap)
+    h, dY, dth = (np.asarray(sweep[k], dtype=float) for k in ("h", "dY", "dtheta"))
+    valid = h >= h_min
+    if not valid.any():
+        raise ValueError(f"every height of the sweep (max {h.max():g}) lies below the valid h_min = {h_min:g}")
+    lo, hi, imax = int(np.argmin(np.where(valid, h, np.inf))), int(np.argmax(h)), int(np.argmax(np.abs(dY)))
+    out = {"h_min": h_min, "gap": float(gap), "pole": nearwall_pole(),
+           "rh_max": float(P.GEL_STROKE["rh_bar"] + P.GEL_STROKE["d_rh"]),
+           "h_valid_low": float(h[lo]), "h_high": float(h[hi]), "dtheta_high": float(abs(dth[hi])),
+           "dtheta_valid_low": float(abs(dth[lo])), "h_invalid": " and ".join(f"{x:g}" for x in np.sort(h[~valid])),
+           "dY_max": float(abs(dY[imax])), "h_dY_max": float(h[imax])}
+    if free is not None:
+        out["free_excess"] = float(100 * (abs(dY[hi]) / abs(float(free[0])) - 1))
+    return out
 
 
 def nearwall_eps_coefficients(k, *, rp: float = 1.0, rp_dot: float = 0.7, k_dot: float = -1.3, h_c: float = 0.3,
