@@ -13,7 +13,8 @@ import numpy as np
 
 from . import plotting
 
-__all__ = ["plot_nearwall_sweep"]
+__all__ = ["plot_nearwall_sweep", "plot_cubic_terms", "plot_first_order", "plot_eps_scaling",
+           "plot_trapezoid_convergence"]
 
 #: colour of the band of heights where a drag law is outside its range of validity
 INVALID_SHADE = "0.85"
@@ -58,3 +59,68 @@ def plot_nearwall_sweep(axes, sweep: dict, *, free=None, h_min: float | None = N
                     color=plotting.MODEL_COLOURS["full"], zorder=3)
     axes[0].legend()
     return axes
+
+
+# --------------------------------------------------------------------------------------------
+# Chapter 2: the small-radius limit
+# --------------------------------------------------------------------------------------------
+
+#: titles of the two cubic terms (the rate each is shown per unit of)
+CUBIC_TITLES = {"U3": r"$U_3$ per unit $r_h'^3\dot k$", "W3": r"$\omega_3$ per unit $r_h'^2\dot r_h'$"}
+
+
+def plot_cubic_terms(axes, study: dict):
+    r"""The cubic velocity terms against k: derived and printed lines, the solver's coefficients as dots.
+
+    ``study`` is :func:`helixswim.analysis.smallradius_studies.cubic_terms`.
+    """
+    k, ks = study["k"], study["k_solver"]
+    for ax, (name, curves) in zip(axes, study["terms"].items()):
+        lines = {m: curves[m] for m in ("small_radius", "printed")}
+        plotting.plot_models(ax, k, lines, labels={"small_radius": "derived", "printed": "printed"})
+        plotting.plot_models(ax, ks, {"full": curves["full"]}, points=True,
+                             labels={"full": r"full solver, $\epsilon\to0$"})
+        ax.set(xlim=(k.min(), k.max()), xlabel=r"wavenumber $k$", title=CUBIC_TITLES[name])
+    axes[0].legend()
+    return axes
+
+
+def plot_first_order(axes, study: dict):
+    """The O(eps) and O(eps^3) parts of U^y_r and omega^y_r over one period of the gel loop.
+
+    ``study`` is :func:`helixswim.analysis.smallradius_studies.first_order_loop`.
+    """
+    colour = plotting.MODEL_COLOURS["small_radius"]
+    for ax, a, b, lab in zip(axes, ("U1", "W1"), ("U3", "W3"), ("U^y_r", r"\omega^y_r")):
+        ax.plot(study["t"], study[a], color=colour, label=r"$O(\epsilon)$ part")
+        ax.plot(study["t"], study[b], color=colour, ls="--", label=r"$O(\epsilon^3)$ part")
+        ax.set(xlabel=r"time $t$ (one period $2\pi$)", title=rf"${lab}$")
+    axes[0].legend()
+    return axes
+
+
+def plot_eps_scaling(ax, study: dict):
+    r"""Net translation and rotation of the scaled gel loop against eps, with the derived :math:`\epsilon^3` law.
+
+    ``study`` is :func:`helixswim.analysis.smallradius_studies.eps_scaling_study`.
+    """
+    eps, aniso, iso = study["eps"], study["aniso"], study["iso"]
+    blue = plotting.MODEL_COLOURS["full"]
+    ax.loglog(eps, np.abs(aniso[:, 0]), "o", color=blue, label=r"$|\Delta Y|$, $\zeta_\perp=2\zeta_\parallel$")
+    ax.loglog(eps, np.abs(aniso[:, 1]), "s", color=blue, mfc="none",
+              label=r"$|\Delta\theta|$, $\zeta_\perp=2\zeta_\parallel$")
+    ax.loglog(eps, np.abs(iso[:, 1]), "^", color=plotting.MODEL_COLOURS["sbt"], mfc="none",
+              label=r"$|\Delta\theta|$, isotropic")
+    for p in (study["pred"][0], study["pred"][1], study["pred_iso"][1]):
+        ax.loglog(eps, np.abs(p) * eps**3, color=plotting.MODEL_COLOURS["small_radius"], lw=1)
+    ax.set(xlabel=r"radius scale factor $\epsilon$", ylabel="net displacement per period")
+    ax.legend(title=r"lines: derived $\epsilon^3$ law")
+    return ax
+
+
+def plot_trapezoid_convergence(ax, ns, errs: dict, *, title: str = ""):
+    """Relative error of the periodic trapezoidal rule against the number of samples, per model (log scale)."""
+    plotting.plot_models(ax, ns, {m: np.maximum(e, 1e-17) for m, e in errs.items()}, marker="o", ms=3)
+    ax.set(yscale="log", xlabel="number of time samples $n$", ylabel="relative error", title=title)
+    ax.legend()
+    return ax
