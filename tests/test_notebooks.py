@@ -52,7 +52,6 @@ LINE_LENGTH = 80
 OVER_LENGTH = {
     "ch1_kinematics": "median 9, longest 10",
     "ch3_motility_maps": "median 10.5, longest 31",
-    "ch4_symmetry_breaking": "median 12, longest 25",
     "ch5_beyond_rft": "median 12.5, longest 20",
     "explore": "median 6.5, longest 12",
 }

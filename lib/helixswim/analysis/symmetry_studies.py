@@ -32,7 +32,7 @@ import numpy as np
 from .._checks import as_float_array, check_positive
 from ..drag import resolve_drag
 from ..geometry import Helix
-from ..labframe import net_motion, rotation_from_angles, swim
+from ..labframe import integrate_pose, net_motion, rotation_from_angles, swim
 from ..models.conical import ConicalHelix
 from ..models.gravity import gravity_external, gravity_scale
 from ..models.gravity import archimedes_number, filament_volume
@@ -45,7 +45,7 @@ from ..tools import cache
 __all__ = ["nearwall_displacements", "offaxis_trajectory", "sediment_and_swim", "conical_net_motion",
            "NEARWALL_GAP", "nearwall_min_height", "nearwall_eps_coefficients", "offaxis_first_period",
            "archimedes_sensitivity", "NEARWALL_SWEEP_HEIGHTS", "CONICAL_PHIS", "nearwall_sweep_summary",
-           "nearwall_pole"]
+           "nearwall_pole", "screw_motion_check", "nearwall_omega_y"]
 
 #: initial heights h_c of the near-wall sweep of Fig. 6 (sect. 5.1.1), shared by chapter 4 and its claims;
 #: the two lowest lie below :func:`nearwall_min_height` and are shown apart
@@ -187,6 +187,39 @@ def nearwall_min_height(*, r_f: float = P.R_F, gap: float = NEARWALL_GAP, rh_max
     gap = float(check_positive(gap, "gap"))
     top = P.GEL_STROKE["rh_bar"] + P.GEL_STROKE["d_rh"] if rh_max is None else float(check_positive(rh_max, "rh_max"))
     return gap * r_f + top
+
+
+def screw_motion_check(U=(0.3, -0.2, 0.5), W=(0.4, 1.1, -0.7), t_end: float = 20.0):
+    r"""The lab-frame integrator against the exact constant screw motion :math:`\mathsf Q(t) = e^{t[\boldsymbol\Omega]_\times}`.
+
+    Returns
+    -------
+    (float, float)
+        Largest entry of :math:`|\mathsf Q(t_{end}) - e^{t_{end}[\boldsymbol\Omega]_\times}|`, and the drift
+        of the quaternion norm (rtol 1e-10, atol 1e-13).
+    """
+    from scipy.linalg import expm  # lazy: only this check needs it
+
+    U, W = np.asarray(U, dtype=float), np.asarray(W, dtype=float)
+    tr = integrate_pose(lambda t, R, Q: (U, W), (0.0, float(t_end)), rtol=1e-10, atol=1e-13)
+    K = np.array([[0, -W[2], W[1]], [W[2], 0, -W[0]], [-W[1], W[0], 0]])
+    return float(np.abs(tr.Q[-1] - expm(t_end * K)).max()), float(tr.drift)
+
+
+def nearwall_omega_y(eps, *, rp: float, k: float, rpd: float, kd: float, hc: float, r_f: float = P.R_F):
+    r"""Near-wall solver's :math:`\omega^y` of the symmetric helix :math:`r_h=\epsilon r'`, at each eps (sect. 5.1.1).
+
+    The rates are :math:`\dot r_h = \epsilon\dot r'` and the :math:`\dot\alpha` that keeps
+    :math:`k` at the rate ``kd`` under inextensibility, Eq. (3) of the paper.
+    """
+    out = []
+    for e in np.atleast_1d(np.asarray(eps, dtype=float)):
+        rh = e * rp
+        a = np.sqrt(1 - (rh * k) ** 2)
+        rates = [e * rpd, -(rh * k**2 * e * rpd + rh**2 * k * kd) / a]
+        sol = solve_shape(Helix(a, rh), drag=NearWallRFT(hc, r_f=r_f), rates=rates)
+        out.append(float(sol.mobility[4, 0]))
+    return np.array(out)
 
 
 def nearwall_pole() -> float:

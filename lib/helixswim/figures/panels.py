@@ -14,7 +14,7 @@ import numpy as np
 from . import plotting
 
 __all__ = ["plot_nearwall_sweep", "plot_cubic_terms", "plot_first_order", "plot_eps_scaling",
-           "plot_trapezoid_convergence"]
+           "plot_trapezoid_convergence", "plot_gravity_runs", "plot_conical_sweep"]
 
 #: colour of the band of heights where a drag law is outside its range of validity
 INVALID_SHADE = "0.85"
@@ -124,3 +124,39 @@ def plot_trapezoid_convergence(ax, ns, errs: dict, *, title: str = ""):
     ax.set(yscale="log", xlabel="number of time samples $n$", ylabel="relative error", title=title)
     ax.legend()
     return ax
+
+
+# --------------------------------------------------------------------------------------------
+# Chapter 4: symmetry breaking
+# --------------------------------------------------------------------------------------------
+
+#: the three runs of the sedimenting swimmer: legend -> (suffix of the arrays, line style)
+GRAVITY_RUNS = {"stroke + weight": ("", "-"), "weight, rigid mean shape": ("_rigid", "--"),
+                "stroke only": ("_swim", ":")}
+
+
+def plot_gravity_runs(axes, runs: dict):
+    """Lab-frame translation (y_l, z_l) and angles of the swimmer under its weight, three runs overlaid.
+
+    ``runs`` is :func:`helixswim.analysis.symmetry_studies.sediment_and_swim`.
+    """
+    fig = axes[0].figure
+    for tag, ls in GRAVITY_RUNS.values():
+        plotting.plot_lab_motion(axes, runs["t"], runs["R" + tag], runs["angles" + tag], ls=ls,
+                                 label=not tag, which_R=(1, 2))
+    plotting.component_legends(axes)
+    plotting.style_legend(fig, {w: ls for w, (_, ls) in GRAVITY_RUNS.items()}, loc="outside upper center", ncols=3)
+    return axes
+
+
+def plot_conical_sweep(axes, con: dict):
+    """Net lab-frame translation and rotation vector of the conical helix against the phase lag (Fig. 9).
+
+    ``con`` is :func:`helixswim.analysis.symmetry_studies.conical_net_motion`.
+    """
+    plotting.plot_components(axes[0], con["phi"], con["dR"], plotting.LAB_LABELS["R"], marker="o")
+    plotting.plot_components(axes[1], con["phi"], con["rotvec"], plotting.LAB_LABELS["rotvec"], marker="o")
+    axes[0].set(xlabel=r"phase lag $\phi$", ylabel=r"net translation ($\ell$)")
+    axes[1].set(xlabel=r"phase lag $\phi$", ylabel="net rotation (rad)")
+    plotting.component_legends(axes)
+    return axes
