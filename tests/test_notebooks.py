@@ -51,7 +51,6 @@ LINE_LENGTH = 80
 #: entry must go, so the limits are enforced from then on.
 OVER_LENGTH = {
     "ch3_motility_maps": "median 10.5, longest 31",
-    "ch5_beyond_rft": "median 12.5, longest 20",
     "explore": "median 6.5, longest 12",
 }
 

@@ -17,10 +17,12 @@ from ..paper import parameters as P
 from ..solver import connection, resistance_matrix
 from ..strokes import net_displacement
 from ..tools.cache import cached_arrays
+from .motility import domain_integral
 from .optimal import fourier_loop, gel_comparison
 
 __all__ = ["OPTIMAL_CASES", "PHASES", "ALPHA_MIN_SBT", "REGULARISED_CASES", "convergence_study",
-           "rft_limit_study", "optimal_strokes_rft_vs_sbt", "regularised_share_study"]
+           "rft_limit_study", "optimal_strokes_rft_vs_sbt", "regularised_share_study", "validation_rows",
+           "validation_summary", "domain_integrals"]
 
 #: phases of chapter 5's SBT scan of the gel loop (the maxima of Fig. 3 under SBT), shared with its claims
 PHASES = np.linspace(0.0, 2 * np.pi, 97)[:-1]
@@ -163,3 +165,50 @@ def regularised_share_study(configs=REGULARISED_CASES, *, r_f: float = P.R_F):
             share[i] = float(helix_regularised_share(a, r, law))
         marginal[i] = any(issubclass(w.category, SBTRangeWarning) for w in caught)
     return {"alpha": cfg[:, 0], "rh": cfg[:, 1], "share": share, "marginal": marginal}
+
+
+#: the rigid-helix quantities and models of :func:`helixswim.analysis.rigid_helix.validation_table`, with short labels
+VALIDATION_QUANTITIES = ("thrust", "torque", "drag")
+VALIDATION_MODELS = {"exp": "exp.", "sbt": "SBT", "gray_hancock": "G–H", "lighthill": "Lighthill"}
+
+
+def validation_rows(tab: dict):
+    """(headers, rows) of the rigid-helix comparison table: lambda/R, then each quantity under each model."""
+    heads = ["λ/R"] + [f"{q}, {w}" for q in VALIDATION_QUANTITIES for w in VALIDATION_MODELS.values()]
+    rows = [[lr, *(tab[f"{q}_{m}"][i] for q in VALIDATION_QUANTITIES for m in VALIDATION_MODELS)]
+            for i, lr in enumerate(tab["lambda_over_R"])]
+    return heads, rows
+
+
+def validation_summary(tab: dict, *, fail: float = 0.25) -> dict:
+    """The rigid-helix comparison in a few numbers (relative errors as fractions).
+
+    ``sbt``, ``sbt-mean``: largest and mean |error| of SBT over all quantities; ``gh``, ``l``:
+    largest |error| of Gray--Hancock and Lighthill RFT; ``fail``: the largest lambda/R at which
+    one of the two RFTs misses thrust or drag by more than ``fail``; ``torque``: the smallest
+    |error| of the Gray--Hancock torque.
+    """
+    errs = {m: np.abs(tab[f"err_{m}"]) for m in ("sbt", "gray_hancock", "lighthill")}
+    td = np.maximum(errs["gray_hancock"][:, [0, 2]].max(1), errs["lighthill"][:, [0, 2]].max(1))
+    return {"sbt": float(errs["sbt"].max()), "sbt-mean": float(errs["sbt"].mean()),
+            "gh": float(errs["gray_hancock"].max()), "l": float(errs["lighthill"].max()),
+            "fail": float(tab["lambda_over_R"][td > fail].max()), "torque": float(errs["gray_hancock"][:, 1].min())}
+
+
+def domain_integrals(*, alpha_min: float = ALPHA_MIN_SBT, cuts=(30.0, 100.0)) -> dict:
+    """Sect. 4.2's integrals of the motility maps under RFT and SBT (chapter 5).
+
+    Returns
+    -------
+    dict
+        ``Y`` (over r_h >= MAP_DOMAIN_RH_MIN_Y) and ``theta`` (over r_h >= MAP_DOMAIN_RH_MIN_THETA):
+        [RFT on alpha in [0, 1], RFT on [alpha_min, 1], SBT on [alpha_min, 1]]; ``cut_change``: the
+        relative change of the RFT rotation integral between the far cuts ``cuts`` of r_h.
+    """
+    rft, sbt = RFT(), SBT()
+    cases = ((rft, 0.0), (rft, alpha_min), (sbt, alpha_min))
+    rmins = {"Y": P.MAP_DOMAIN_RH_MIN_Y, "theta": P.MAP_DOMAIN_RH_MIN_THETA}
+    out = {q: [float(domain_integral(d, rh_min=r, alpha_min=a)[q]) for d, a in cases] for q, r in rmins.items()}
+    far = [float(domain_integral(rft, rh_min=rmins["theta"], rh_max=x)["theta"]) for x in cuts]
+    out["cut_change"] = abs(far[0] / far[1] - 1)
+    return out

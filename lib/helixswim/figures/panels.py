@@ -14,7 +14,8 @@ import numpy as np
 from . import plotting
 
 __all__ = ["plot_nearwall_sweep", "plot_cubic_terms", "plot_first_order", "plot_eps_scaling",
-           "plot_trapezoid_convergence", "plot_gravity_runs", "plot_conical_sweep"]
+           "plot_trapezoid_convergence", "plot_gravity_runs", "plot_conical_sweep",
+           "plot_circulation_maps"]
 
 #: colour of the band of heights where a drag law is outside its range of validity
 INVALID_SHADE = "0.85"
@@ -159,4 +160,26 @@ def plot_conical_sweep(axes, con: dict):
     axes[0].set(xlabel=r"phase lag $\phi$", ylabel=r"net translation ($\ell$)")
     axes[1].set(xlabel=r"phase lag $\phi$", ylabel="net rotation (rad)")
     plotting.component_legends(axes)
+    return axes
+
+
+# --------------------------------------------------------------------------------------------
+# Chapter 5: beyond RFT
+# --------------------------------------------------------------------------------------------
+
+
+def plot_circulation_maps(axes, maps: dict, *, loop=None):
+    """Translation (top row) and rotation (bottom row) motility maps of several laws side by side.
+
+    ``axes`` is a 2 x len(maps) grid; ``maps`` maps a law's name to its
+    :func:`helixswim.analysis.motility.circulation_map`. Each row shares the colour scale of the
+    first map (its 99th percentile); ``loop`` (a stroke) is drawn on every panel.
+    """
+    first = next(iter(maps.values()))
+    for i, (key, what) in enumerate((("circ_Y", "translation"), ("circ_theta", "rotation"))):
+        vmax = np.nanpercentile(np.abs(plotting.circulation_density(first, key)), 99)
+        for j, (name, m) in enumerate(maps.items()):
+            mesh = plotting.plot_circulation_map(axes[i, j], m, key, vmax=vmax, loop=loop)
+            axes[i, j].set_title(f"({'abcd'[2 * i + j]}) {name}: {what}")
+        plotting.add_colorbar(axes[i, :], mesh, plotting.CIRCULATION_LABELS[key], shrink=0.9)
     return axes
