@@ -1,0 +1,144 @@
+r"""Beyond the paper: its wall conclusions (sect. 5.1, sect. 6) re-examined with nonlocal hydrodynamics (chapter 6).
+
+The paper draws them from the local near-wall coefficients of Eqs. (38)--(40)
+(NearWallRFT). Here the same computations run with
+:class:`helixswim.models.nearwall_sbt.NearWallSBT` (slender-body theory with
+Blake's images), through the cached studies of
+:mod:`helixswim.analysis.wall_studies`, which chapter 6 shares. Every row is
+``beyond_paper=True``; "holds" means the paper's conclusion survives the
+nonlocal model within the tolerance stated here, before the computation.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...analysis.symmetry_studies import nearwall_displacements, offaxis_trajectory
+from ...analysis.wall_studies import WALL_HEIGHTS, motion_summary, nearwall_sweep_sbt, offaxis_sbt, sbt_min_height
+from ...strokes import gel_loop, net_displacement
+from .. import parameters as PP
+from . import Claim, claim
+
+#: "weakly increase": the net motion at the paper's closest height h_c = 0.3 exceeds its free-space
+#: value by at most this fraction (stated before the computation; module notes of each claim)
+WEAK_INCREASE = 0.5
+#: "negligible motion in any other direction": a wall-generated component is negligible if it stays
+#: below this fraction of the component the free-space stroke already has (an order of magnitude)
+NEGLIGIBLE = 0.1
+#: the closest height of the paper's range (sect. 5.1, Fig. 6 and Fig. 7)
+H_CLOSE = PP.OFFAXIS_HEIGHT
+
+
+def _sweep():
+    return nearwall_sweep_sbt(WALL_HEIGHTS)
+
+
+def _monotone(cid, key, label, fig, expected):
+    d = _sweep()
+    ok = d["valid"] > 0
+    h, v = d["h"][ok], np.abs(d[key][ok])
+    order = np.argsort(h)
+    h, v = h[order], v[order]
+    err = float(d["err"])
+    steps = np.diff(v)
+    # strictly larger at every lower height, each step above twice the integration error estimate
+    mono = bool(np.all(steps < 0) and np.all(np.abs(steps) > 2 * err))
+    paper_range = h >= H_CLOSE
+    mono_paper = bool(np.all(np.diff(v[paper_range]) < 0))
+    return Claim(
+        id=cid,
+        source=f"sect. 5.1.1, Fig. 6({fig}); sect. 6",
+        paper="as the body gets closer to the wall the net motion increases (near-wall RFT)",
+        computed=(f"NearWallSBT, {label} at h_c = " + ", ".join(f"{x:g}" for x in h[::-1]) + ": "
+                  + ", ".join(f"{x:.5f}" for x in v[::-1]) + f" (integration error {err:.0e}); over the paper's "
+                  f"range h_c >= {H_CLOSE:g} alone: " + ("increasing" if mono_paper else "not increasing")),
+        tolerance_reason=("qualitative: a strict increase of " + label + " at every lower height of the sweep, "
+                          "each step larger than twice the integration-error estimate (rtol 1e-7 against 1e-9 "
+                          f"at h_c = {H_CLOSE:g}); only heights where the filament keeps 3 r_f from the wall "
+                          f"(h_c >= {sbt_min_height():.3f}) are computed"),
+        status="holds" if mono else "differs",
+        beyond_paper=True,
+        # chapter 6: the rotation grows down to 3 r_f; the translation peaks near h_c = 0.3 and falls below it
+        expected_status=expected,
+        value={"h": [float(x) for x in h], key: [float(x) for x in v], "error": err},
+        extra={"increasing_over_paper_range": mono_paper},
+        unit="rad" if key == "dtheta" else "ell",
+    )
+
+
+@claim("wall-sbt-rotation-grows")
+def wall_sbt_rotation_grows() -> Claim:
+    """Fig. 6(b) with NearWallSBT: |dtheta| grows towards the wall."""
+    return _monotone("wall-sbt-rotation-grows", "dtheta", "|dtheta|", "b", "holds")
+
+
+@claim("wall-sbt-translation-grows")
+def wall_sbt_translation_grows() -> Claim:
+    """Fig. 6(a) with NearWallSBT: |dY| grows towards the wall."""
+    return _monotone("wall-sbt-translation-grows", "dY", "|dY|", "a", "differs")
+
+
+@claim("wall-sbt-weak-increase")
+def wall_sbt_weak_increase() -> Claim:
+    """How much the wall adds at h_c = 0.3, against free space, under SBT (and under RFT, for the record)."""
+    d = _sweep()
+    i = int(np.argmin(np.abs(d["h"] - H_CLOSE)))
+    free = d["free"]
+    gain = {"dY": abs(d["dY"][i]) / abs(free[0]) - 1.0, "dtheta": abs(d["dtheta"][i]) / abs(free[1]) - 1.0}
+    rft = nearwall_displacements([H_CLOSE], r_f=PP.R_F, rtol=1e-7)
+    rft_free = net_displacement(gel_loop(PP.GEL_PHASE), rtol=1e-10)
+    gain_rft = {"dY": abs(rft["dY"][0]) / abs(rft_free[0]) - 1.0,
+                "dtheta": abs(rft["dtheta"][0]) / abs(rft_free[1]) - 1.0}
+    weak = all(0.0 < g <= WEAK_INCREASE for g in gain.values())
+    return Claim(
+        id="wall-sbt-weak-increase",
+        source="sect. 5.1.1 (Fig. 6) and sect. 6: the wall 'weakly' increases the net motion",
+        paper="the increase towards the wall stays small (logarithmic coefficients)",
+        computed=(f"NearWallSBT at h_c = {H_CLOSE:g} over free-space SBT: |dY| {gain['dY']:+.1%}, "
+                  f"|dtheta| {gain['dtheta']:+.1%}; near-wall RFT over free RFT: |dY| {gain_rft['dY']:+.1%}, "
+                  f"|dtheta| {gain_rft['dtheta']:+.1%}"),
+        tolerance_reason=(f"'weakly' read as an increase of more than 0 and at most {WEAK_INCREASE:.0%} of the "
+                          f"free-space value at the paper's closest height h_c = {H_CLOSE:g}, for both "
+                          "components (an increase by half or more is not weak by any reading)"),
+        tolerance=WEAK_INCREASE,
+        status="holds" if weak else "differs",
+        beyond_paper=True,
+        expected_status="holds",
+        value=gain,
+        unit="",
+        extra={"rft": gain_rft, "free_sbt": [float(x) for x in free]},
+    )
+
+
+def _wall_generated(s):
+    """Wall-generated over free-like motion of Fig. 7's start: translations x_l, y_l over z_l; Omega, theta over Phi."""
+    return {"translation": max(s["dx"], s["dy"]) / s["dz"],
+            "rotation": max(abs(s["Omega"]), abs(s["theta"])) / abs(s["Phi"])}
+
+
+@claim("wall-sbt-offaxis-negligible")
+def wall_sbt_offaxis_negligible() -> Claim:
+    """Fig. 7 with NearWallSBT: is the motion the wall adds (all but z_l and Phi) negligible?"""
+    s = motion_summary(offaxis_sbt())
+    r = motion_summary(offaxis_trajectory())
+    ratio, ratio_rft = _wall_generated(s), _wall_generated(r)
+    ok = all(v <= NEGLIGIBLE for v in ratio.values())
+    return Claim(
+        id="wall-sbt-offaxis-negligible",
+        source="sect. 5.1.2 (Fig. 7) and sect. 6: 'negligible motion in any other direction'",
+        paper="little rotation about the helix axis and little displacement along x_l and y_l",
+        computed=(f"NearWallSBT, ten periods from Omega_i = pi/2, h_c = {H_CLOSE:g}: max(|dx|, |dy|)/|dz| = "
+                  f"{ratio['translation']:.3f}, max(|dOmega|, |dtheta|)/|dPhi| = {ratio['rotation']:.3f} "
+                  f"(near-wall RFT: {ratio_rft['translation']:.3f}, {ratio_rft['rotation']:.3f})"),
+        tolerance_reason=(f"'negligible' read as below {NEGLIGIBLE:g} of the motion the free-space stroke has in "
+                          "this pose (translation along z_l, rotation Phi about z_l), for both the translations "
+                          "x_l, y_l and the rotations Omega, theta that only the wall can produce"),
+        tolerance=NEGLIGIBLE,
+        status="holds" if ok else "differs",
+        beyond_paper=True,
+        # chapter 6: lying on its side the helix rolls about its own axis faster than it tilts
+        expected_status="differs",
+        value=ratio,
+        unit="",
+        extra={"rft": ratio_rft, "sbt": s, "rft_summary": r},
+    )
