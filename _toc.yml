@@ -6,6 +6,7 @@ chapters:
   - file: book/ch3_motility_maps
   - file: book/ch4_symmetry_breaking
   - file: book/ch5_beyond_rft
+  - file: book/ch6_wall_sbt
   - file: book/explore
   - file: book/report
   - file: book/api
