@@ -7,7 +7,9 @@
 * :mod:`.phase` -- the net displacement of the gel loop against its phase lag;
 * :mod:`.smallradius_check` -- the solver's own expansion in the helix radius;
 * :mod:`.symmetry_studies` -- chapter 4's experiments (wall, off-axis, gravity, cone);
-* :mod:`.sbt_studies` -- chapter 5's studies of slender-body theory.
+* :mod:`.sbt_studies` -- chapter 5's studies of slender-body theory;
+* :mod:`.rotlet` -- the effect of Johnson's rotlet (couple density) on SBT;
+* :mod:`.wall_studies` -- chapter 6's experiments with slender-body theory next to a wall.
 
 Analysis imports the core and :mod:`helixswim.models`, never :mod:`helixswim.paper`.
 """
