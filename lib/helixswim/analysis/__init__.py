@@ -5,7 +5,6 @@
 * :mod:`.optimal` -- optimal strokes on the motility maps;
 * :mod:`.rigid_helix` -- the propulsion matrix of a rigid rotating helix;
 * :mod:`.phase` -- the net displacement of the gel loop against its phase lag;
-* :mod:`.smallradius_check` -- the solver's own expansion in the helix radius;
 * :mod:`.symmetry_studies` -- chapter 4's experiments (wall, off-axis, gravity, cone);
 * :mod:`.sbt_studies` -- chapter 5's studies of slender-body theory;
 * :mod:`.rotlet` -- the effect of Johnson's rotlet (couple density) on SBT;
