@@ -232,7 +232,14 @@ def claims_constants(cells) -> list[str]:
     return found
 
 
-def test_no_constants_from_the_claims(name):
+#: notebooks that still read a claims constant, with their owner (strict: remove the entry once fixed)
+CLAIMS_CONSTANTS_PENDING = {"ch6_wall_sbt": "the wall helper owns chapter 6 (claims4.NEARWALL_HEIGHTS -> "
+                                            "analysis.symmetry_studies.NEARWALL_SWEEP_HEIGHTS)"}
+
+
+def test_no_constants_from_the_claims(name, request):
+    if name in CLAIMS_CONSTANTS_PENDING:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=CLAIMS_CONSTANTS_PENDING[name]))
     found = claims_constants(_load(name)["cells"])
     assert not found, (f"{name} reads constants from a claims module (move them to paper.parameters or the "
                        f"analysis studies module, and import them from there): {found}")
