@@ -37,10 +37,10 @@ import pytest
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 #: the chapters, whose code cells the narrative limits apply to
-CHAPTERS = ["ch1_kinematics", "ch2_small_radius", "ch3_motility_maps", "ch4_symmetry_breaking", "ch5_beyond_rft",
-            "explore"]
 #: every notebook of the book (the structural checks apply to all of them)
 NOTEBOOKS = sorted(p.stem for p in BOOK.glob("*.ipynb"))
+#: the chapters (every ``ch*`` notebook, so that a new chapter is covered) and the explore page
+CHAPTERS = [n for n in NOTEBOOKS if n.startswith("ch")] + ["explore"]
 #: issue 11's targets for the code cells of a chapter (non-blank lines)
 MEDIAN_LINES, MAX_LINES = 5, 15
 #: the line length of the formatter run over the notebooks (issue 14)
@@ -233,8 +233,7 @@ def claims_constants(cells) -> list[str]:
 
 
 #: notebooks that still read a claims constant, with their owner (strict: remove the entry once fixed)
-CLAIMS_CONSTANTS_PENDING = {"ch6_wall_sbt": "the wall helper owns chapter 6 (claims4.NEARWALL_HEIGHTS -> "
-                                            "analysis.symmetry_studies.NEARWALL_SWEEP_HEIGHTS)"}
+CLAIMS_CONSTANTS_PENDING: dict[str, str] = {}
 
 
 def test_no_constants_from_the_claims(name, request):

@@ -17,8 +17,8 @@ approximately; with the k above the true metric is
 .. math::
     |\partial_s\mathbf r|^2 = 1 + (1-\alpha^2)(2\xi s + \xi^2 s^2) + \xi^2 r_h^2 ,
 
-which differs from 1 by :math:`O(\xi(1-\alpha^2))` (about 4 % at the gel
-helix's :math:`\alpha\approx0.9`, :math:`\xi=0.1`). We keep s as the material label
+which differs from 1 by :math:`O(\xi(1-\alpha^2))` (a stretch of a few per cent at the gel
+helix's :math:`\alpha\approx0.9`, :math:`\xi=0.1`; chapter 4 computes its maximum over the gel loop). We keep s as the material label
 of the filament (so the deformation velocity is :math:`\partial_t\mathbf r` at fixed
 s) and integrate with the true line element: the Gauss--Legendre weights are
 multiplied by :math:`|\partial_s\mathbf r|`, and the tangent is the unit vector

@@ -37,9 +37,6 @@ from ..printed import symmetry as P
 from . import Claim, claim
 
 RF = R_F
-#: old name of :data:`helixswim.analysis.symmetry_studies.NEARWALL_SWEEP_HEIGHTS`, kept only because
-#: chapter 6 still reads it from here (to be switched by its owner; tests/test_notebooks.py lists it)
-NEARWALL_HEIGHTS = NEARWALL_SWEEP_HEIGHTS
 #: wavenumbers at which the near-wall errata are confirmed
 WALL_K = (1.5, 4.0, 7.3)
 #: the case of the near-wall errata: r', r'dot, kdot, h_c (k from WALL_K)
