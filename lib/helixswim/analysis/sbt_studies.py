@@ -12,14 +12,22 @@ import warnings
 import numpy as np
 
 from ..drag import RFT
-from ..models.sbt import SBT, SBTRangeWarning
+from ..models.sbt import SBT, SBTRangeWarning, helix_regularised_share
 from ..paper import parameters as P
 from ..solver import connection, resistance_matrix
 from ..strokes import net_displacement
 from ..tools.cache import cached_arrays
+from .motility import domain_integral
 from .optimal import fourier_loop, gel_comparison
 
-__all__ = ["OPTIMAL_CASES", "convergence_study", "rft_limit_study", "optimal_strokes_rft_vs_sbt"]
+__all__ = ["OPTIMAL_CASES", "PHASES", "ALPHA_MIN_SBT", "REGULARISED_CASES", "convergence_study",
+           "rft_limit_study", "optimal_strokes_rft_vs_sbt", "regularised_share_study", "validation_rows",
+           "validation_summary", "domain_integrals"]
+
+#: phases of chapter 5's SBT scan of the gel loop (the maxima of Fig. 3 under SBT), shared with its claims
+PHASES = np.linspace(0.0, 2 * np.pi, 97)[:-1]
+#: lowest alpha of the SBT integration domains of sect. 4.2: the coils of tighter helices touch (at the gel's r_f)
+ALPHA_MIN_SBT = 0.15
 
 #: chapter 3's cases of :func:`helixswim.analysis.optimal.gel_comparison`, in display order
 OPTIMAL_CASES = ("gel", "dY-perimeter", "dtheta-perimeter", "dY-work", "dtheta-work", "dY-zero-rotation")
@@ -126,3 +134,81 @@ def optimal_strokes_rft_vs_sbt(r_f: float = P.R_F):
     return OPTIMAL_CASES, cached_arrays("optimal_sbt", parts, compute)["table"]
 
 
+#: helices (alpha, r_h) at which chapter 5 measures the regularised share: the gel's mean shape, then
+#: ever tighter coils and stronger curvature (the cases of the SBT module docstring)
+REGULARISED_CASES = ((P.GEL_STROKE["alpha_bar"], P.GEL_STROKE["rh_bar"]), (0.3, 0.2), (0.2, 0.15), (0.5, 0.06))
+
+
+def regularised_share_study(configs=REGULARISED_CASES, *, r_f: float = P.R_F):
+    """Share of the SBT force density carried by the regularised Legendre modes, helix by helix.
+
+    Parameters
+    ----------
+    configs : sequence of (alpha, r_h)
+        Helices; each must be inside SBT's range (a ``ValueError`` says why not).
+    r_f : float
+        Filament radius of the law ``SBT(r_f=r_f)``.
+
+    Returns
+    -------
+    dict
+        ``alpha``, ``rh``: the helices; ``share``: :func:`helixswim.models.sbt.helix_regularised_share`
+        (relative L2 norm, worst of the rigid and deformation fields); ``marginal``: True where the
+        call warned that the helix is near the edge of SBT's range (:class:`SBTRangeWarning`).
+    """
+    law = SBT(r_f=r_f)
+    cfg = np.asarray(configs, dtype=float).reshape(-1, 2)
+    share, marginal = np.empty(len(cfg)), np.zeros(len(cfg), dtype=bool)
+    for i, (a, r) in enumerate(cfg):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", SBTRangeWarning)
+            share[i] = float(helix_regularised_share(a, r, law))
+        marginal[i] = any(issubclass(w.category, SBTRangeWarning) for w in caught)
+    return {"alpha": cfg[:, 0], "rh": cfg[:, 1], "share": share, "marginal": marginal}
+
+
+#: the rigid-helix quantities and models of :func:`helixswim.analysis.rigid_helix.validation_table`, with short labels
+VALIDATION_QUANTITIES = ("thrust", "torque", "drag")
+VALIDATION_MODELS = {"exp": "exp.", "sbt": "SBT", "gray_hancock": "G–H", "lighthill": "Lighthill"}
+
+
+def validation_rows(tab: dict):
+    """(headers, rows) of the rigid-helix comparison table: lambda/R, then each quantity under each model."""
+    heads = ["λ/R"] + [f"{q}, {w}" for q in VALIDATION_QUANTITIES for w in VALIDATION_MODELS.values()]
+    rows = [[lr, *(tab[f"{q}_{m}"][i] for q in VALIDATION_QUANTITIES for m in VALIDATION_MODELS)]
+            for i, lr in enumerate(tab["lambda_over_R"])]
+    return heads, rows
+
+
+def validation_summary(tab: dict, *, fail: float = 0.25) -> dict:
+    """The rigid-helix comparison in a few numbers (relative errors as fractions).
+
+    ``sbt``, ``sbt-mean``: largest and mean |error| of SBT over all quantities; ``gh``, ``l``:
+    largest |error| of Gray--Hancock and Lighthill RFT; ``fail``: the largest lambda/R at which
+    one of the two RFTs misses thrust or drag by more than ``fail``; ``torque``: the smallest
+    |error| of the Gray--Hancock torque.
+    """
+    errs = {m: np.abs(tab[f"err_{m}"]) for m in ("sbt", "gray_hancock", "lighthill")}
+    td = np.maximum(errs["gray_hancock"][:, [0, 2]].max(1), errs["lighthill"][:, [0, 2]].max(1))
+    return {"sbt": float(errs["sbt"].max()), "sbt-mean": float(errs["sbt"].mean()),
+            "gh": float(errs["gray_hancock"].max()), "l": float(errs["lighthill"].max()),
+            "fail": float(tab["lambda_over_R"][td > fail].max()), "torque": float(errs["gray_hancock"][:, 1].min())}
+
+
+def domain_integrals(*, alpha_min: float = ALPHA_MIN_SBT, cuts=(30.0, 100.0)) -> dict:
+    """Sect. 4.2's integrals of the motility maps under RFT and SBT (chapter 5).
+
+    Returns
+    -------
+    dict
+        ``Y`` (over r_h >= MAP_DOMAIN_RH_MIN_Y) and ``theta`` (over r_h >= MAP_DOMAIN_RH_MIN_THETA):
+        [RFT on alpha in [0, 1], RFT on [alpha_min, 1], SBT on [alpha_min, 1]]; ``cut_change``: the
+        relative change of the RFT rotation integral between the far cuts ``cuts`` of r_h.
+    """
+    rft, sbt = RFT(), SBT()
+    cases = ((rft, 0.0), (rft, alpha_min), (sbt, alpha_min))
+    rmins = {"Y": P.MAP_DOMAIN_RH_MIN_Y, "theta": P.MAP_DOMAIN_RH_MIN_THETA}
+    out = {q: [float(domain_integral(d, rh_min=r, alpha_min=a)[q]) for d, a in cases] for q, r in rmins.items()}
+    far = [float(domain_integral(rft, rh_min=rmins["theta"], rh_max=x)["theta"]) for x in cuts]
+    out["cut_change"] = abs(far[0] / far[1] - 1)
+    return out

@@ -32,7 +32,7 @@ import numpy as np
 from .._checks import as_float_array, check_positive
 from ..drag import resolve_drag
 from ..geometry import Helix
-from ..labframe import net_motion, rotation_from_angles, swim
+from ..labframe import integrate_pose, net_motion, rotation_from_angles, swim
 from ..models.conical import ConicalHelix
 from ..models.gravity import gravity_external, gravity_scale
 from ..models.gravity import archimedes_number, filament_volume
@@ -44,7 +44,14 @@ from ..tools import cache
 
 __all__ = ["nearwall_displacements", "offaxis_trajectory", "sediment_and_swim", "conical_net_motion",
            "NEARWALL_GAP", "nearwall_min_height", "nearwall_eps_coefficients", "offaxis_first_period",
-           "archimedes_sensitivity"]
+           "archimedes_sensitivity", "NEARWALL_SWEEP_HEIGHTS", "CONICAL_PHIS", "nearwall_sweep_summary",
+           "nearwall_pole", "screw_motion_check", "nearwall_omega_y"]
+
+#: initial heights h_c of the near-wall sweep of Fig. 6 (sect. 5.1.1), shared by chapter 4 and its claims;
+#: the two lowest lie below :func:`nearwall_min_height` and are shown apart
+NEARWALL_SWEEP_HEIGHTS = np.array([0.16, 0.2, 0.3, 0.45, 0.7, 1.2, 2.0])
+#: phases of the conical-helix sweep of Fig. 9 (sect. 5.3), shared by chapter 4 and its claims
+CONICAL_PHIS = np.linspace(0.0, 2 * np.pi, 13)[:-1]
 
 #: least distance from the wall, in filament radii, at which the near-wall law is used for a claim:
 #: zeta_y's pole sits at e r_f / 2 = 1.36 r_f and the law needs r_f << h (module nearwall)
@@ -180,6 +187,91 @@ def nearwall_min_height(*, r_f: float = P.R_F, gap: float = NEARWALL_GAP, rh_max
     gap = float(check_positive(gap, "gap"))
     top = P.GEL_STROKE["rh_bar"] + P.GEL_STROKE["d_rh"] if rh_max is None else float(check_positive(rh_max, "rh_max"))
     return gap * r_f + top
+
+
+def screw_motion_check(U=(0.3, -0.2, 0.5), W=(0.4, 1.1, -0.7), t_end: float = 20.0):
+    r"""The lab-frame integrator against the exact constant screw motion :math:`\mathsf Q(t) = e^{t[\boldsymbol\Omega]_\times}`.
+
+    Returns
+    -------
+    (float, float)
+        Largest entry of :math:`|\mathsf Q(t_{end}) - e^{t_{end}[\boldsymbol\Omega]_\times}|`, and the drift
+        of the quaternion norm (rtol 1e-10, atol 1e-13).
+    """
+    from scipy.linalg import expm  # lazy: only this check needs it
+
+    U, W = np.asarray(U, dtype=float), np.asarray(W, dtype=float)
+    tr = integrate_pose(lambda t, R, Q: (U, W), (0.0, float(t_end)), rtol=1e-10, atol=1e-13)
+    K = np.array([[0, -W[2], W[1]], [W[2], 0, -W[0]], [-W[1], W[0], 0]])
+    return float(np.abs(tr.Q[-1] - expm(t_end * K)).max()), float(tr.drift)
+
+
+def nearwall_omega_y(eps, *, rp: float, k: float, rpd: float, kd: float, hc: float, r_f: float = P.R_F):
+    r"""Near-wall solver's :math:`\omega^y` of the symmetric helix :math:`r_h=\epsilon r'`, at each eps (sect. 5.1.1).
+
+    The rates are :math:`\dot r_h = \epsilon\dot r'` and the :math:`\dot\alpha` that keeps
+    :math:`k` at the rate ``kd`` under inextensibility, Eq. (3) of the paper.
+    """
+    out = []
+    for e in np.atleast_1d(np.asarray(eps, dtype=float)):
+        rh = e * rp
+        a = np.sqrt(1 - (rh * k) ** 2)
+        rates = [e * rpd, -(rh * k**2 * e * rpd + rh**2 * k * kd) / a]
+        sol = solve_shape(Helix(a, rh), drag=NearWallRFT(hc, r_f=r_f), rates=rates)
+        out.append(float(sol.mobility[4, 0]))
+    return np.array(out)
+
+
+def nearwall_pole() -> float:
+    r"""Gap at which the wall-normal coefficient :math:`\zeta_y = 4\pi\mu/(\Lambda - 1)` has its pole, in r_f.
+
+    :math:`\Lambda = \log(2h/r_f) = 1` at :math:`h = e\,r_f/2` (Eqs. (38)-(40) of the paper).
+    """
+    return float(np.e / 2)
+
+
+def nearwall_sweep_summary(sweep: dict, *, r_f: float = P.R_F, gap: float = NEARWALL_GAP, free=None) -> dict:
+    r"""The numbers chapter 4 quotes about the near-wall sweep, split at the law's least valid height.
+
+    Parameters
+    ----------
+    sweep : dict
+        From :func:`nearwall_displacements` (``h``, ``dY``, ``dtheta``), for the gel stroke.
+    r_f, gap : float
+        Filament radius, and the least distance from the wall in r_f at which the law is used
+        (:func:`nearwall_min_height`).
+    free : (float, float), optional
+        Free-space :math:`(\Delta Y, \Delta\theta)`; adds ``free_excess`` (percent by which
+        :math:`|\Delta Y|` at the largest height exceeds it).
+
+    Returns
+    -------
+    dict
+        ``h_min`` (:func:`nearwall_min_height`), ``gap``, ``pole`` (:func:`nearwall_pole`),
+        ``rh_max`` (largest helix radius of the gel stroke), ``h_valid_low`` (lowest valid
+        height), ``h_high`` (largest height), ``dtheta_high``, ``dtheta_valid_low`` (|dtheta|
+        there), ``h_invalid`` (the invalid heights, as text), ``dY_max`` and ``h_dY_max``
+        (largest |dY| over the whole sweep and where), and ``free_excess`` if ``free`` is given.
+
+    Raises
+    ------
+    ValueError
+        If no height of the sweep is valid, or ``r_f`` or ``gap`` is not positive.
+    """
+    h_min = nearwall_min_height(r_f=r_f, gap=gap)
+    h, dY, dth = (np.asarray(sweep[k], dtype=float) for k in ("h", "dY", "dtheta"))
+    valid = h >= h_min
+    if not valid.any():
+        raise ValueError(f"every height of the sweep (max {h.max():g}) lies below the valid h_min = {h_min:g}")
+    lo, hi, imax = int(np.argmin(np.where(valid, h, np.inf))), int(np.argmax(h)), int(np.argmax(np.abs(dY)))
+    out = {"h_min": h_min, "gap": float(gap), "pole": nearwall_pole(),
+           "rh_max": float(P.GEL_STROKE["rh_bar"] + P.GEL_STROKE["d_rh"]),
+           "h_valid_low": float(h[lo]), "h_high": float(h[hi]), "dtheta_high": float(abs(dth[hi])),
+           "dtheta_valid_low": float(abs(dth[lo])), "h_invalid": " and ".join(f"{x:g}" for x in np.sort(h[~valid])),
+           "dY_max": float(abs(dY[imax])), "h_dY_max": float(h[imax])}
+    if free is not None:
+        out["free_excess"] = float(100 * (abs(dY[hi]) / abs(float(free[0])) - 1))
+    return out
 
 
 def nearwall_eps_coefficients(k, *, rp: float = 1.0, rp_dot: float = 0.7, k_dot: float = -1.3, h_c: float = 0.3,
