@@ -82,11 +82,8 @@ def _public_callables():
 
 NAMES = _public_callables()
 
-#: known failures in modules other helpers own (reported to them), expected to be fixed there
-KNOWN = {
-    "SBT": "SBT's own parameter checks (models/sbt.py): int(inf) raises OverflowError, r_f = 1e-300 ZeroDivisionError",
-    "NearWallSBT": "builds on SBT's parameter checks (models/sbt.py)",
-}
+#: known failures (non-strict xfail, with the reason); empty: every public callable passes
+KNOWN: dict[str, str] = {}
 
 
 def _parameters(func):

@@ -468,3 +468,17 @@ def test_masked_law_is_not_a_new_cache_key():
     before = law.cache_key()
     masked = law.masked()
     assert law.cache_key() == before and not law._mask and masked._mask and not masked.check
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(r_f=1e-300), r"r_f must lie in \[1e-10, 0.1\]"),
+    (dict(r_f=0.2), r"r_f must lie in"),
+    (dict(n_modes=float("inf")), r"n_modes must be an integer in \[4, 4096\]"),
+    (dict(n_inner=10**6), r"n_inner must be an integer in \[4, 4096\]"),
+    (dict(n_modes=7.5), r"n_modes must be an integer"),
+    (dict(n_modes="8"), r"n_modes must be an integer or None; got str"),
+    (dict(n_inner=True), r"n_inner must be an integer or None; got bool"),
+])
+def test_parameters_outside_their_range_are_refused_by_name(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        SBT(**kwargs)

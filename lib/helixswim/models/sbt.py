@@ -140,7 +140,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .._checks import as_float_array
+from .._checks import InputTypeError, as_float_array
 from ..drag import DragLaw, RangeWarning
 from ..geometry import Helix, ShapeSamples
 from ..paper.parameters import R_F
@@ -150,6 +150,11 @@ __all__ = ["SBT", "SBTRangeWarning", "check_arclength", "geometry_metrics", "hel
 
 #: largest filament radius (in units of the half-length) the model accepts
 R_F_MAX = 0.1
+#: smallest one: no filament is thinner than 1e-10 of its half-length, and below it ln(4/r_f^2)
+#: and the regularisation's mode n_c = floor(1/(2 r_f)) stop being ordinary floating-point numbers
+R_F_MIN = 1e-10
+#: largest explicit n_modes / n_inner (beyond it the Galerkin matrices alone exceed the memory)
+N_SIZE_MAX = 4096
 #: range limits: r_f * curvature (reject, warn) and closest non-adjacent gap in units of r_f
 #: (reject, warn). The gap limit is a heuristic with measured margins (module docstring):
 #: positivity of the KRJ operator is lost at 2.7-2.8 r_f on the r_h = 0.1 helices and only
@@ -550,17 +555,21 @@ class SBT(DragLaw):
     def __init__(self, r_f: float = R_F, *, mu: float = 1.0, n_modes=None, n_inner=None,
                  regularise: bool = True, check: bool = True, rotlet: bool = False):
         r_f = float(as_float_array(r_f, "r_f"))
-        if not 0.0 < r_f <= R_F_MAX:
+        if not R_F_MIN <= r_f <= R_F_MAX:
             raise ValueError(
-                f"r_f must lie in (0, {R_F_MAX}] (filament radius over half-length; slender-body "
+                f"r_f must lie in [{R_F_MIN:g}, {R_F_MAX}] (filament radius over half-length; slender-body "
                 f"theory needs an aspect ratio of at least 1/{R_F_MAX:g}); got {r_f!r}"
             )
         mu = float(as_float_array(mu, "mu"))
         if mu <= 0:
             raise ValueError(f"mu must be > 0; got {mu!r}")
         for name, v in (("n_modes", n_modes), ("n_inner", n_inner)):
-            if v is not None and (int(v) != v or v < 4):
-                raise ValueError(f"{name} must be an integer >= 4 or None; got {v!r}")
+            if v is None:
+                continue
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer, float, np.floating)):
+                raise InputTypeError(f"{name} must be an integer or None; got {type(v).__name__} {v!r}")
+            if not (np.isfinite(v) and float(v).is_integer() and 4 <= v <= N_SIZE_MAX):
+                raise ValueError(f"{name} must be an integer in [4, {N_SIZE_MAX}] or None; got {v!r}")
         self.r_f, self.mu = r_f, mu
         self.n_modes = None if n_modes is None else int(n_modes)
         self.n_inner = None if n_inner is None else int(n_inner)
