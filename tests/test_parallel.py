@@ -62,3 +62,22 @@ def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache):
     for key in ("circ_Y", "circ_theta", "valid"):
         np.testing.assert_array_equal(remote_map[key], serial_map[key])
     np.testing.assert_array_equal(remote_scan, serial_scan)
+
+
+def test_sweeps_on_threads_give_the_serial_result_bit_for_bit(no_cache):
+    from helixswim.analysis import sbt_studies, symmetry_studies
+
+    heights = [0.45, 1.2]
+    serial = symmetry_studies.nearwall_displacements(heights, rtol=1e-6)
+    cone_serial = symmetry_studies.conical_net_motion([0.0, 1.0], rtol=1e-6)
+    conv_serial = sbt_studies.convergence_study([(0.6, 0.3), (0.8, 0.5)], modes=(8, 12), reference_modes=24)
+    with ThreadPoolExecutor(2) as ex:
+        threaded = symmetry_studies.nearwall_displacements(heights, rtol=1e-6, executor=ex)
+        cone_threaded = symmetry_studies.conical_net_motion([0.0, 1.0], rtol=1e-6, executor=ex)
+        conv_threaded = sbt_studies.convergence_study([(0.6, 0.3), (0.8, 0.5)], modes=(8, 12), reference_modes=24,
+                                                      executor=ex)
+    for a, b in ((serial, threaded), (cone_serial, cone_threaded), (conv_serial, conv_threaded)):
+        assert a.keys() == b.keys()
+        for key in a:
+            np.testing.assert_array_equal(a[key], b[key], err_msg=key)
+    assert np.all(np.abs(serial["dY"]) > 0) and conv_serial["err_connection"].shape == (2, 2)

@@ -471,7 +471,7 @@ def test_masked_law_is_not_a_new_cache_key():
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    (dict(r_f=1e-300), r"r_f must lie in \[1e-10, 0.1\]"),
+    (dict(r_f=1e-300), r"r_f must lie in \[1e-100, 0.1\]"),
     (dict(r_f=0.2), r"r_f must lie in"),
     (dict(n_modes=float("inf")), r"n_modes must be an integer in \[4, 4096\]"),
     (dict(n_inner=10**6), r"n_inner must be an integer in \[4, 4096\]"),

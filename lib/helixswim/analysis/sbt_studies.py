@@ -8,6 +8,7 @@ the paper's ``RFT()`` and ``SBT()`` with the gel's r_f of
 from __future__ import annotations
 
 import warnings
+from functools import partial
 
 import numpy as np
 
@@ -17,6 +18,7 @@ from ..paper import parameters as P
 from ..solver import connection, resistance_matrix
 from ..strokes import net_displacement
 from ..tools.cache import cached_arrays
+from ..tools.parallel import map_pieces
 from .motility import domain_integral
 from .optimal import fourier_loop, gel_comparison
 
@@ -33,7 +35,24 @@ ALPHA_MIN_SBT = 0.15
 OPTIMAL_CASES = ("gel", "dY-perimeter", "dtheta-perimeter", "dY-work", "dtheta-work", "dY-zero-rotation")
 
 
-def convergence_study(configs, modes=(6, 8, 10, 12, 16, 20, 24, 32), *, reference_modes=64, r_f=P.R_F):
+def _convergence_one(config, *, modes, reference_modes, r_f):
+    """Errors of one configuration of :func:`convergence_study` (module level, so that executors can pickle it)."""
+    a, r = config
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SBTRangeWarning)
+        ref_law = SBT(r_f, n_modes=reference_modes)
+        m_ref = connection(a, r, drag=ref_law)
+        r_ref = resistance_matrix(a, r, drag=ref_law)
+        ec, er = [], []
+        for n in modes:
+            law = SBT(r_f, n_modes=int(n))
+            ec.append(np.abs(connection(a, r, drag=law) - m_ref).max() / np.abs(m_ref).max())
+            er.append(np.abs(resistance_matrix(a, r, drag=law) - r_ref).max() / np.abs(r_ref).max())
+    return np.array(ec), np.array(er)
+
+
+def convergence_study(configs, modes=(6, 8, 10, 12, 16, 20, 24, 32), *, reference_modes=64, r_f=P.R_F,
+                      executor=None):
     """Relative error of the SBT connection and resistance matrix against the number of Legendre modes.
 
     Parameters
@@ -43,6 +62,9 @@ def convergence_study(configs, modes=(6, 8, 10, 12, 16, 20, 24, 32), *, referenc
         Modes per component of the force density.
     reference_modes : int
         The reference solution's mode count.
+    executor : concurrent.futures.Executor, optional
+        Runs the configurations as independent tasks (default: serially); the
+        result does not depend on it, bit for bit, and neither does the cache key.
 
     Returns
     -------
@@ -54,18 +76,10 @@ def convergence_study(configs, modes=(6, 8, 10, 12, 16, 20, 24, 32), *, referenc
     configs = np.asarray(configs, dtype=float)
 
     def compute():
-        ec = np.empty((len(configs), modes.size))
-        er = np.empty_like(ec)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", SBTRangeWarning)
-            for i, (a, r) in enumerate(configs):
-                ref_law = SBT(r_f, n_modes=reference_modes)
-                m_ref = connection(a, r, drag=ref_law)
-                r_ref = resistance_matrix(a, r, drag=ref_law)
-                for j, n in enumerate(modes):
-                    law = SBT(r_f, n_modes=int(n))
-                    ec[i, j] = np.abs(connection(a, r, drag=law) - m_ref).max() / np.abs(m_ref).max()
-                    er[i, j] = np.abs(resistance_matrix(a, r, drag=law) - r_ref).max() / np.abs(r_ref).max()
+        one = partial(_convergence_one, modes=modes.tolist(), reference_modes=reference_modes, r_f=r_f)
+        rows = map_pieces(one, [tuple(c) for c in configs.tolist()], executor=executor)
+        ec = np.array([e for e, _ in rows], dtype=float).reshape(len(configs), modes.size)
+        er = np.array([e for _, e in rows], dtype=float).reshape(len(configs), modes.size)
         return {"modes": modes, "err_connection": ec, "err_resistance": er}
 
     return cached_arrays("sbt_convergence", [configs, modes, reference_modes, r_f], compute)

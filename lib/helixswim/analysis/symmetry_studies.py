@@ -27,6 +27,8 @@ The paper allows either (sect. 5.1).
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from .._checks import as_float_array, check_positive
@@ -41,6 +43,7 @@ from ..solver import solve_shape
 from ..paper import parameters as P
 from ..strokes import Loop, gel_loop, net_displacement
 from ..tools import cache
+from ..tools.parallel import map_pieces
 
 __all__ = ["nearwall_displacements", "offaxis_trajectory", "sediment_and_swim", "conical_net_motion",
            "NEARWALL_GAP", "nearwall_min_height", "nearwall_eps_coefficients", "offaxis_first_period",
@@ -58,8 +61,14 @@ CONICAL_PHIS = np.linspace(0.0, 2 * np.pi, 13)[:-1]
 NEARWALL_GAP = 3.0
 
 
+def _nearwall_one(h, *, phi, r_f, rtol, check):
+    """One height of :func:`nearwall_displacements` (module level, so that executors can pickle it)."""
+    res = net_motion(gel_loop(phi), drag=wall_drag(r_f), R0=(0.0, h, 0.0), rtol=rtol, check=check)
+    return res["dR"][1], res["rotvec"][1], res["error"]
+
+
 def nearwall_displacements(heights, *, phi: float = P.GEL_PHASE, r_f: float = P.R_F, rtol: float = 1e-8,
-                           check: bool = False):
+                           check: bool = False, executor=None):
     r"""Net :math:`\Delta Y` and :math:`\Delta\theta` over one period against the initial height (Fig. ``nearwall_disp``).
 
     The helix starts at :math:`\Omega=\Phi=\theta=0` (symmetry axis along the
@@ -73,18 +82,20 @@ def nearwall_displacements(heights, *, phi: float = P.GEL_PHASE, r_f: float = P.
         ``h`` (initial heights), ``dY`` (lab translation along y_l), ``dtheta``
         (rotation about y_l), ``err`` (change when rtol is divided by 100, if
         ``check``; else NaN).
+
+    Other Parameters
+    ----------------
+    executor : concurrent.futures.Executor, optional
+        Runs the heights as independent tasks (default: serially); the result
+        does not depend on it, bit for bit, and neither does the cache key.
     """
 
     heights = np.asarray(as_float_array(heights, "heights"), dtype=float).ravel()
 
     def compute():
-        out = {k: np.empty(heights.size) for k in ("dY", "dtheta", "err")}
-        loop = gel_loop(phi)
-        for i, h in enumerate(heights):
-            res = net_motion(loop, drag=wall_drag(r_f), R0=(0.0, h, 0.0), rtol=rtol, check=check)
-            out["dY"][i], out["dtheta"][i], out["err"][i] = res["dR"][1], res["rotvec"][1], res["error"]
-        out["h"] = heights
-        return out
+        one = partial(_nearwall_one, phi=phi, r_f=r_f, rtol=rtol, check=check)
+        rows = np.array(map_pieces(one, heights.tolist(), executor=executor), dtype=float).reshape(-1, 3)
+        return {"dY": rows[:, 0], "dtheta": rows[:, 1], "err": rows[:, 2], "h": heights}
 
     return cache.cached_arrays("nearwall_displacements", (heights, phi, r_f, rtol, check), compute)
 
@@ -145,7 +156,17 @@ def sediment_and_swim(*, Ar: float = P.QUOTED_ARCHIMEDES, phi: float = P.GEL_PHA
                                compute)
 
 
-def conical_net_motion(phis, *, xi: float = P.CONE_XI, rtol: float = 1e-8, check: bool = False):
+def _conical_one(ph, *, xi, rtol, check):
+    """One phase of :func:`conical_net_motion` (module level, so that executors can pickle it)."""
+    res = net_motion(gel_loop(ph), shape=partial(_cone, xi=xi), rtol=rtol, check=check)
+    return np.concatenate([res["dR"], res["rotvec"], [res["error"]]])
+
+
+def _cone(a, r, *, xi):
+    return ConicalHelix(a, r, xi=xi)
+
+
+def conical_net_motion(phis, *, xi: float = P.CONE_XI, rtol: float = 1e-8, check: bool = False, executor=None):
     r"""Net lab-frame motion over one period of a conical helix against the phase phi (Fig. ``deformedmotion``).
 
     The helix starts at the identity pose (lab axes = initial body axes) and
@@ -158,16 +179,20 @@ def conical_net_motion(phis, *, xi: float = P.CONE_XI, rtol: float = 1e-8, check
         vector in lab axes (its x, y, z components are, to first order, the
         changes of Omega, theta and Phi); ``err``: change when rtol is divided
         by 100 (if ``check``, else NaN).
+
+    Other Parameters
+    ----------------
+    executor : concurrent.futures.Executor, optional
+        Runs the phases as independent tasks (default: serially); the result
+        does not depend on it, bit for bit, and neither does the cache key.
     """
 
     phis = np.asarray(as_float_array(phis, "phis"), dtype=float).ravel()
 
     def compute():
-        dR, rv, err = np.empty((phis.size, 3)), np.empty((phis.size, 3)), np.empty(phis.size)
-        for i, ph in enumerate(phis):
-            res = net_motion(gel_loop(ph), shape=lambda a, r: ConicalHelix(a, r, xi=xi), rtol=rtol, check=check)
-            dR[i], rv[i], err[i] = res["dR"], res["rotvec"], res["error"]
-        return {"phi": phis, "dR": dR, "rotvec": rv, "err": err}
+        one = partial(_conical_one, xi=xi, rtol=rtol, check=check)
+        rows = np.array(map_pieces(one, phis.tolist(), executor=executor), dtype=float).reshape(-1, 7)
+        return {"phi": phis, "dR": rows[:, :3], "rotvec": rows[:, 3:6], "err": rows[:, 6]}
 
     return cache.cached_arrays("conical_net_motion", (phis, xi, rtol, check), compute)
 

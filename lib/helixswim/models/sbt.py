@@ -150,9 +150,9 @@ __all__ = ["SBT", "SBTRangeWarning", "check_arclength", "geometry_metrics", "hel
 
 #: largest filament radius (in units of the half-length) the model accepts
 R_F_MAX = 0.1
-#: smallest one: no filament is thinner than 1e-10 of its half-length, and below it ln(4/r_f^2)
-#: and the regularisation's mode n_c = floor(1/(2 r_f)) stop being ordinary floating-point numbers
-R_F_MIN = 1e-10
+#: smallest one: far below any real filament, kept for the RFT-like limit L = ln(4/r_f^2) -> infinity
+#: (chapter 5 goes to r_f = 1e-14); the bound keeps r_f^2 a normal float, so that L stays finite
+R_F_MIN = 1e-100
 #: largest explicit n_modes / n_inner (beyond it the Galerkin matrices alone exceed the memory)
 N_SIZE_MAX = 4096
 #: range limits: r_f * curvature (reject, warn) and closest non-adjacent gap in units of r_f
