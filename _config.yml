@@ -71,9 +71,10 @@ sphinx:
     html_static_path: ["_vendor", "book/_js", "book/_css"]
     # The book's own layout rules (tables, output blocks and display math fit
     # the column; verdict labels), and a script that marks numeric table cells
-    # so that a number never breaks across lines.
+    # so that a number never breaks across lines; and one that disables, on the
+    # static page, the widget controls that need a live kernel (class hs-live-only).
     html_css_files: ["helixswim.css"]
-    html_js_files: ["helixswim-tables.js"]
+    html_js_files: ["helixswim-tables.js", "helixswim-static.js"]
     # Theme options replace those Jupyter Book derives from this file (no
     # recursive update), so they repeat its launch_buttons and search text.
     # navbar_persistent: []: pydata-sphinx-theme 0.17 otherwise adds a header

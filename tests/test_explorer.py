@@ -115,8 +115,9 @@ def test_html_table_keeps_only_the_parameters_that_vary_as_columns():
     rs = [explorer.explore_stroke(phi=p, models=["full"]) for p in (0.0, 0.5)]
     html = explorer.explorer_table(rs, html=True)
     head = html.split("<tbody>")[0]
-    assert "φ (rad)" in head and "ᾱ" not in head.split("</caption>")[-1]
-    assert "Every row: ᾱ = 0.903" in html
+    assert r"\(\phi\) (rad)" in head and r"\bar\alpha" not in head.split("</caption>")[-1]
+    assert r"Every row: \(\bar\alpha\) = 0.903" in html
+    assert "_h" not in html.replace(r"\(\bar r_h\)", "").replace(r"\(\Delta r_h\)", "")  # r_h only as typeset math
 
 
 def test_explorer_animation_of_a_slider_setting_is_self_contained():
@@ -132,4 +133,8 @@ def test_widget_explorer_has_an_animate_button():
     pytest.importorskip("ipywidgets")
     box = explorer.build_explorer(models=["full"])
     assert box.button.description == "Animate this stroke" and box.movie in box.children
+    # the static book disables it (book/_js/helixswim-static.js), and a note says why, in words
+    assert explorer.LIVE_ONLY_CLASS in box.button._dom_classes
+    notes = [c.value for row in box.children if hasattr(row, "children") for c in row.children if hasattr(c, "value")]
+    assert any("live Python kernel" in n and "make lab" in n for n in notes)
     plt.close("all")

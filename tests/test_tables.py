@@ -42,3 +42,14 @@ def test_formats_by_heading_and_a_caption():
 def test_bad_shapes_are_refused(kwargs, match):
     with pytest.raises(ValueError, match=match):
         tables.html_table(["a", "b"], **kwargs)
+
+
+def test_dollar_pairs_are_typeset_math_and_the_table_is_marked_for_mathjax():
+    # the book's MathJax processes only containers marked mathjax_process; r_h must never show as "r_h"
+    html = tables.html_table(["$r_h$", "b"], [["a <b> $x<1$", 1.0]], caption=r"$\alpha$ = 1")
+    assert 'class="hs-table mathjax_process"' in html
+    assert r"<th" in html and r">\(r_h\)</th>" in html
+    assert r"a &lt;b&gt; \(x&lt;1\)" in html and r"\(\alpha\) = 1</caption>" in html
+    assert "$" not in html
+    # one lone dollar is text, not math
+    assert "costs $5" in tables.html_table(["a"], [["costs $5"]])

@@ -126,7 +126,9 @@ def _rows(results):
                    f"{p['phi']:.3f}", f"{p['ratio']:.2f}", m, f"{r.dY[m]:.4e}", f"{r.dtheta[m]:.4e}"]
 
 
-_HEAD = ["ᾱ", "Δα", "r̄_h", "Δr_h", "φ (rad)", "ζ⊥/ζ∥", "model", "ΔY/ℓ", "Δθ (rad)"]
+#: column headings; ``$...$`` is typeset by :func:`helixswim.figures.tables.html_table` (and by Markdown)
+_HEAD = [r"$\bar\alpha$", r"$\Delta\alpha$", r"$\bar r_h$", r"$\Delta r_h$", r"$\phi$ (rad)",
+         r"$\zeta_\perp/\zeta_\parallel$", "model", r"$\Delta Y/\ell$", r"$\Delta\theta$ (rad)"]
 _PARAMS = ("alpha_bar", "d_alpha", "rh_bar", "d_rh", "phi", "ratio")
 _PARAM_FORMATS = (".3f", ".3f", ".3f", ".3f", ".3f", ".2f")
 #: the velocity models in words (the table's model column)
@@ -162,7 +164,7 @@ def explorer_table(results, *, html: bool = False) -> str:
     values = [[r.params[k] for k in _PARAMS] for r in res]
     varying = [j for j in range(len(_PARAMS)) if len({v[j] for v in values}) > 1]
     fixed = [j for j in range(len(_PARAMS)) if j not in varying]
-    head = [_HEAD[j] for j in varying] + ["model", "ΔY/ℓ", "Δθ (rad)"]
+    head = [_HEAD[j] for j in varying] + _HEAD[6:]
     fmts = [_PARAM_FORMATS[j] for j in varying] + [None, ".4e", ".4e"]
     rows = [[r.params[_PARAMS[j]] for j in varying] + [MODEL_WORDS.get(m, m), r.dY[m], r.dtheta[m]]
             for r in res for m in r.dY]
@@ -256,6 +258,14 @@ def explorer_animation(alpha_bar=_GEL["alpha_bar"], d_alpha=_GEL["d_alpha"], rh_
     return stroke_animation_html(result.loop, drag=RFT(ratio), frames=frames, cycles=cycles)
 
 
+#: CSS class of widget controls that only a live kernel can serve; the static book disables them
+LIVE_ONLY_CLASS = "hs-live-only"
+
+#: shown beside the button, in the live notebook and in the saved (static) widget alike
+KERNEL_NOTE = ("<span style='font-size:0.9em'>The sliders and this button respond only with a live Python "
+               "kernel (<code>make lab</code>); a saved page shows the state it was built with.</span>")
+
+
 def build_explorer(*, background=None, models=None):
     """Sliders for the stroke parameters and drag ratio, wired to the plain functions above.
 
@@ -278,6 +288,9 @@ def build_explorer(*, background=None, models=None):
         (the Output widget), ``refresh`` (the callback, for tests), and
         ``button``, ``movie``, ``animate``: a button that renders the current
         stroke as an animation of the deforming, swimming helix into ``movie``.
+        The button carries the class :data:`LIVE_ONLY_CLASS`, which the static
+        book disables, and a note beside it says in words that the explorer
+        needs a live kernel (``make lab``).
     """
     import ipywidgets as w  # lazy: widgets only for the live explorer
     import matplotlib.pyplot as plt  # lazy: with the widgets
@@ -309,6 +322,9 @@ def build_explorer(*, background=None, models=None):
 
     movie = w.Output()
     button = w.Button(description="Animate this stroke", tooltip="render the deforming, swimming helix (a few s)")
+    # the book's static page disables controls of this class (book/_js/helixswim-static.js): no kernel serves them
+    button.add_class(LIVE_ONLY_CLASS)
+    kernel_note = w.HTML(KERNEL_NOTE)
 
     def animate(*_):
         movie.clear_output(wait=True)
@@ -319,7 +335,7 @@ def build_explorer(*, background=None, models=None):
         s.observe(refresh, names="value")
     button.on_click(animate)
     box = w.VBox([w.HBox([w.VBox(list(sliders.values())[:3]), w.VBox(list(sliders.values())[3:])]), status, output,
-                  button, movie])
+                  w.HBox([button, kernel_note]), movie])
     box.sliders, box.output, box.refresh = sliders, output, refresh
     box.button, box.movie, box.animate = button, movie, animate
     refresh()

@@ -11,7 +11,11 @@ rendered, so every table of the book goes through :func:`html_table`:
   (``white-space: nowrap``), so a value is never split across two lines;
 * NaN and None print as a dash, or as a caller's word for a missing value;
 * text is HTML-escaped unless it is wrapped in :class:`Raw` (e.g. inline
-  MathJax, ``Raw(r"\(\Delta Y\)")``);
+  MathJax, ``Raw(r"\(\Delta Y\)")``); in escaped text (cells, headings and
+  the caption) a ``$...$`` pair is inline mathematics, so a table writes
+  ``"$r_h$ = 0.2"`` and the reader sees :math:`r_h` typeset, never ``r_h``;
+* the table carries the ``mathjax_process`` class: the book's MathJax
+  typesets only marked containers, and notebook outputs are not marked;
 * the styles are inline, so the table looks the same in the book, in
   JupyterLab and in a widget's saved output.
 
@@ -23,7 +27,8 @@ from __future__ import annotations
 
 import math
 import numbers
-from html import escape
+import re
+from html import escape as _escape
 
 __all__ = ["Raw", "HTMLTable", "format_number", "html_table"]
 
@@ -34,6 +39,17 @@ _TH = "padding:0.25em 0.6em;border-bottom:1.5px solid #444;text-align:{align};ve
 _TD = "padding:0.2em 0.6em;border-bottom:1px solid #ddd;text-align:{align};vertical-align:top;"
 _NUM = "white-space:nowrap;font-variant-numeric:tabular-nums;"
 _CAPTION = "caption-side:bottom;text-align:left;font-size:0.92em;padding-top:0.3em;color:#444;"
+
+
+#: ``$...$`` in table text: inline math (no newline inside, no empty pair)
+_INLINE_MATH = re.compile(r"\$([^$\n]+)\$")
+
+
+def escape(text: str) -> str:
+    """HTML-escape ``text``; each ``$...$`` pair becomes MathJax inline math ``\\(...\\)``."""
+    parts = _INLINE_MATH.split(str(text))
+    # split gives text, math, text, math, ..., text
+    return "".join(_escape(p) if i % 2 == 0 else rf"\({_escape(p, quote=False)}\)" for i, p in enumerate(parts))
 
 
 class Raw(str):
@@ -155,5 +171,5 @@ def html_table(headers, rows, *, formats=None, caption: str | None = None, missi
     )
     cap = f'<caption style="{_CAPTION}">{escape(caption)}</caption>' if caption else ""
     return HTMLTable(
-        f'<table class="hs-table" style="{_TABLE}">{cap}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+        f'<table class="hs-table mathjax_process" style="{_TABLE}">{cap}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
     )
