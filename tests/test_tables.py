@@ -53,3 +53,50 @@ def test_dollar_pairs_are_typeset_math_and_the_table_is_marked_for_mathjax():
     assert "$" not in html
     # one lone dollar is text, not math
     assert "costs $5" in tables.html_table(["a"], [["costs $5"]])
+
+
+class _Claim:
+    def __init__(self, **kw):
+        defaults = dict(id="c", source="Eq. (12)", paper="x", computed="y", tolerance_reason="1e-6: round-off",
+                        status="holds", printed="", corrected="", evidence="", printed_tex="", corrected_tex="",
+                        paper_tex="")
+        self.__dict__.update({**defaults, **kw})
+
+
+def test_claims_table_puts_the_verdict_second_typesets_tex_and_folds_the_tolerance():
+    html = tables.claims_table([_Claim(paper_tex=r"\zeta_\perp", paper="zeta_perp", status="differs")])
+    cells = html.split("<tbody>")[1].split("<td")
+    assert "verdict-differs" in cells[2] and r"\(\zeta_\perp\)" in cells[3] and "zeta_perp" not in html
+    assert "<details" in html and "round-off" in html and "mathjax_process" in html
+
+
+def test_errata_table_lists_only_errata_with_both_sides_and_the_evidence():
+    claims = [_Claim(id="e1", status="erratum", printed_tex="k", corrected_tex="2k", evidence="solver agrees"),
+              _Claim(id="h1")]
+    html = tables.errata_table(claims)
+    assert "e1" in html and "h1" not in html
+    assert r"printed: \(k\)" in html and r"corrected: \(2k\)" in html and "solver agrees</details>" in html
+
+
+def test_an_unknown_verdict_is_refused():
+    with pytest.raises(ValueError, match="status must be one of"):
+        tables.verdict_label("maybe")
+
+
+@pytest.mark.parametrize(
+    "text, tex",
+    [("R_a = 2 zeta_perp", r"\(R_{a}\) = 2 \(\zeta_{\perp}\)"),
+     ("(zeta_perp - zeta_par)", r"(\(\zeta_{\perp}\) - \(\zeta_{\parallel}\))"),
+     ("2 eps^3 k r_h'^2", r"2 \(\epsilon^{3}\) k \(r_{h}'^{2}\)"),
+     ("M^{theta,r}/24", r"\(M^{\theta,r}\)/24"), ("r_h'_dot and k_dot", r"\(\dot r_{h}'\) and \(\dot k\)"),
+     ("|t - b|^2", r"|t - b|\(^{2}\)"), ("4 sin^2 k", r"4 \(\sin^{2}\) k"), ("2k^2", r"2\(k^{2}\)")],
+)
+def test_ascii_math_typesets_the_registry_s_symbols(text, tex):
+    assert tables.ascii_math(text) == tex
+
+
+def test_ascii_math_leaves_code_names_and_prose_alone_and_escapes_html():
+    text = "see helixswim.models.sbt and map_zero_crossings <here>"
+    assert tables.ascii_math(text) == "see helixswim.models.sbt and map_zero_crossings &lt;here&gt;"
+    with pytest.raises(TypeError, match="text must be a str"):
+        tables.ascii_math(3)

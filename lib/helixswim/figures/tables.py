@@ -30,7 +30,7 @@ import numbers
 import re
 from html import escape as _escape
 
-__all__ = ["Raw", "HTMLTable", "format_number", "html_table"]
+__all__ = ["Raw", "HTMLTable", "format_number", "html_table", "verdict_label", "claims_table", "errata_table"]
 
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
@@ -173,3 +173,173 @@ def html_table(headers, rows, *, formats=None, caption: str | None = None, missi
     return HTMLTable(
         f'<table class="hs-table mathjax_process" style="{_TABLE}">{cap}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
     )
+
+
+# --------------------------------------------------------------------------------------------
+# the claims and errata of the paper, for the book (duck-typed Claim objects of helixswim.paper.claims)
+# --------------------------------------------------------------------------------------------
+
+#: verdict -> CSS class of its coloured label (book/_css/helixswim.css)
+VERDICT_CLASSES = {"holds": "verdict-holds", "differs": "verdict-differs", "erratum": "verdict-erratum",
+                   "unchecked": "verdict-differs", "identity": "verdict-identity"}
+
+
+def verdict_label(status: str) -> Raw:
+    """A coloured label for a verdict (``holds``, ``differs``, ``erratum``, ``unchecked``, ``identity``).
+
+    Raises
+    ------
+    ValueError
+        For another status.
+    """
+    if status not in VERDICT_CLASSES:
+        raise ValueError(f"status must be one of {sorted(VERDICT_CLASSES)}; got {status!r}")
+    return Raw(f'<span class="verdict {VERDICT_CLASSES[status]}">{escape(status)}</span>')
+
+
+def _tex_or_text(tex: str, text: str) -> str:
+    """Inline MathJax for ``tex`` if given, else ``text`` (escaped, ``$...$`` typeset)."""
+    return rf"\({_escape(tex, quote=False)}\)" if tex else ascii_math(text or "")
+
+
+def _detail_row(ncol: int, summary: str, body: str) -> str:
+    return (f'<tr class="hs-detail"><td colspan="{ncol}" style="{_TD.format(align="left")}">'
+            f'<details class="evidence"><summary>{escape(summary)}</summary>{body}</details></td></tr>')
+
+
+def _claim_head(c) -> str:
+    # the id in plain text: the source, in the paper's printed numbers, is what the reader follows
+    return f'<span class="claim-id">{_escape(c.id)}</span><br><span style="font-size:0.9em;color:#555">{ascii_math(c.source)}</span>'
+
+
+def _table(headers, body: str, caption: str | None) -> HTMLTable:
+    head = "".join(f'<th style="{_TH.format(align="left")}">{escape(h)}</th>' for h in headers)
+    cap = f'<caption style="{_CAPTION}">{escape(caption)}</caption>' if caption else ""
+    return HTMLTable(f'<table class="hs-table hs-claims mathjax_process" style="{_TABLE}">{cap}'
+                     f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")
+
+
+def claims_table(claims, *, caption: str | None = None) -> HTMLTable:
+    """The claims as a table that fits the column: claim and source, verdict, paper, computed.
+
+    The paper's side is its LaTeX (``paper_tex``) where the claim gives one;
+    other text has its ASCII mathematics typeset (:func:`ascii_math`). The
+    tolerance and its reason fold into a row under each claim.
+
+    Parameters
+    ----------
+    claims : iterable of Claim
+        Objects with the attributes of :class:`helixswim.paper.claims.Claim`.
+    caption : str, optional
+    """
+    rows = []
+    for c in claims:
+        td = _TD.format(align="left")
+        rows.append(f'<tr><td style="{td}">{_claim_head(c)}</td><td style="{td}">{verdict_label(c.status)}</td>'
+                    f'<td style="{td}">{_tex_or_text(getattr(c, "paper_tex", ""), c.paper)}</td>'
+                    f'<td style="{td}">{ascii_math(c.computed)}</td></tr>')
+        if c.tolerance_reason:
+            rows.append(_detail_row(4, "tolerance", ascii_math(c.tolerance_reason)))
+    return _table(["claim (source)", "verdict", "paper", "computed"], "".join(rows), caption)
+
+
+def errata_table(claims, *, caption: str | None = None) -> HTMLTable:
+    """The errata (claims with status ``erratum``): the print and the correction, typeset, one above the other.
+
+    The evidence folds into a row under each erratum.
+    """
+    rows = []
+    td = _TD.format(align="left")
+    for c in claims:
+        if c.status != "erratum":
+            continue
+        pair = (f'<div>printed: {_tex_or_text(getattr(c, "printed_tex", ""), c.printed)}</div>'
+                f'<div>corrected: {_tex_or_text(getattr(c, "corrected_tex", ""), c.corrected)}</div>')
+        rows.append(f'<tr><td style="{td}">{_claim_head(c)}</td><td style="{td}">{pair}</td></tr>')
+        if c.evidence:
+            rows.append(_detail_row(2, "evidence", ascii_math(c.evidence)))
+    return _table(["erratum (source)", "as printed, and corrected"], "".join(rows), caption)
+
+
+# --------------------------------------------------------------------------------------------
+# the registry's plain-text mathematics, typeset for the book
+# --------------------------------------------------------------------------------------------
+
+_GREEK_TEX = {"eps": r"\epsilon", "epsilon": r"\epsilon", "alpha": r"\alpha", "beta": r"\beta", "gamma": r"\gamma",
+              "delta": r"\delta", "Delta": r"\Delta", "zeta": r"\zeta", "eta": r"\eta", "theta": r"\theta",
+              "Theta": r"\Theta", "kappa": r"\kappa", "lambda": r"\lambda", "mu": r"\mu", "nu": r"\nu", "xi": r"\xi",
+              "pi": r"\pi", "rho": r"\rho", "sigma": r"\sigma", "tau": r"\tau", "phi": r"\phi", "Phi": r"\Phi",
+              "chi": r"\chi", "psi": r"\psi", "omega": r"\omega", "Omega": r"\Omega", "ell": r"\ell"}
+_FUNCS = {"sin", "cos", "tan", "log", "exp"}
+_SUB_WORDS = {"perp": r"\perp", "par": r"\parallel", **_GREEK_TEX}
+_NAME = "|".join(sorted(_GREEK_TEX, key=len, reverse=True))
+_SCRIPT = r"(?:_(?:\{[^}\s]*\}|[A-Za-z0-9]+)|\^(?:\{[^}\s]*\}|-?[A-Za-z0-9]+))"
+#: a symbol with sub- and superscripts: ``zeta_perp``, ``r_h'^2``, ``M^{theta,r}``, ``k_dot``, ``sin^2``, ``m^-2``
+_ATOM = re.compile(rf"(?<![A-Za-z_.\\])((?:{_NAME}|{'|'.join(_FUNCS)})(?![A-Za-z])|[A-Za-z](?![A-Za-z]))('*)((?:{_SCRIPT}'*)+)")
+#: a bare superscript after a bracket or bar: ``|t - printed|^2``, ``(...)^3``
+_BARE_SUP = re.compile(r"(?<=[|)\]])\^(\{[^}\s]*\}|-?[A-Za-z0-9]+)")
+
+
+#: any other word with a superscript (``zperp^2``): typeset upright
+_WORD_SUP = re.compile(r"(?<![\w.\\])([A-Za-z]{2,})\^(\{[^}\s]*\}|-?[A-Za-z0-9]+)")
+
+
+def _gap(text: str) -> str:
+    """Escaped text between symbols, with any remaining ``word^exp`` typeset upright."""
+    out, pos = [], 0
+    for m in _WORD_SUP.finditer(text):
+        out.append(_escape(text[pos:m.start()]))
+        out.append(_escape(rf"\(\mathrm{{{m.group(1)}}}^{{{_word_tex(m.group(2).strip('{}'))}}}\)", quote=False))
+        pos = m.end()
+    out.append(_escape(text[pos:]))
+    return "".join(out)
+
+
+def _word_tex(w: str) -> str:
+    parts = [p.strip() for p in w.split(",")]
+    return ",".join(_SUB_WORDS.get(p, p) for p in parts)
+
+
+def _atom_tex(m) -> str:
+    base, primes, scripts = m.group(1), m.group(2), m.group(3)
+    tex = _GREEK_TEX.get(base) or (rf"\{base}" if base in _FUNCS else base)
+    dot = False
+    out = ""
+    for sm in re.finditer(rf"({_SCRIPT})('*)", scripts):
+        kind, arg = sm.group(1)[0], sm.group(1)[1:].strip("{}")
+        if kind == "_" and arg == "dot":
+            dot = True
+        else:
+            out += f"{kind}{{{_word_tex(arg)}}}"
+        out += sm.group(2)
+    head = rf"\dot {tex}" if dot else tex
+    return rf"\({head}{primes}{out}\)"
+
+
+def ascii_math(text: str) -> Raw:
+    r"""HTML of plain text whose ASCII mathematics (``zeta_perp``, ``eps^3``, ``M^{theta,r}``) is typeset.
+
+    The claims of :mod:`helixswim.paper.claims` are written for the terminal as
+    well, so their sentences carry mathematics in ASCII. For the book, each
+    symbol with sub- or superscripts becomes inline MathJax: a letter or a
+    Greek name (``eps``, ``zeta``, ``omega``, ``ell``) or a function name,
+    then its scripts, where ``perp`` and ``par`` are :math:`\perp` and
+    :math:`\parallel` and ``_dot`` is a time derivative. Code names such as
+    ``helixswim.models.sbt`` or ``map_zero_crossings`` are left alone (they
+    start with a word that is neither). The rest is HTML-escaped text.
+
+    Raises
+    ------
+    TypeError
+        If ``text`` is not a str.
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a str, got {type(text).__name__}")
+    out, pos = [], 0
+    for m in _ATOM.finditer(text):
+        out.append(_gap(text[pos:m.start()]))
+        out.append(_escape(_atom_tex(m), quote=False))
+        pos = m.end()
+    out.append(_gap(text[pos:]))
+    html = "".join(out)
+    return Raw(_BARE_SUP.sub(lambda m: rf"\(^{{{_word_tex(m.group(1).strip('{}'))}}}\)", html))
