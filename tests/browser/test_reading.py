@@ -40,11 +40,8 @@ from _reading import (
 )
 from _site import HTML, SCREENSHOTS, built_pages
 
-# Issue 14 is not finished: these reader checks were written before the book they
-# check was built once, so they run and report (xfail, not strict) until every page
-# passes; then drop the xfail so that they gate CI.
-pytestmark = [pytest.mark.browser,
-              pytest.mark.xfail(reason="issue 14 open: reader checks not yet green on every page", strict=False)]
+# Every page passes at both widths (issue 14): these checks gate CI.
+pytestmark = pytest.mark.browser
 
 WIDTHS = (1280, 800)
 HEIGHT = 900
@@ -64,6 +61,9 @@ _READY_JS = """async () => {
     if (n >= views) break;
     await new Promise(r => setTimeout(r, 200));
   }
+  // saved widget outputs are typeset after they render (book/_js/helixswim-static.js)
+  await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+  if (window.helixswimTypesetPending) { await window.helixswimTypesetPending; }
   if (document.fonts && document.fonts.ready) { await document.fonts.ready; }
   if (window.helixswimMarkNumbers) { window.helixswimMarkNumbers(); }
   await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));

@@ -479,7 +479,7 @@ def gravity_omega_y() -> Claim:
         printed="leading minus sign",
         corrected="+Ar eps^2 r'^2 3 cosPhi cosOmega (zperp - zpar)/(16 zperp^2)[2k(2+cos2k) - 3 sin2k]",
         evidence=("symbolic: omega^y = -R_b F^y/(R_a R_c) from the expanded resistance matrix "
-                  "(helixswim.paper.symbolic.gravity.omega_y_eps2) equals the corrected form exactly; the full solver agrees "
+                  "(the eps^2 coefficient derived by helixswim.paper.symbolic.gravity) equals the corrected form exactly; the full solver agrees "
                   "to 1e-4 at eps = 1e-3 (tests/test_gravity.py)"),
     )
 
