@@ -12,7 +12,14 @@ these checks run in a second. Executing them is nbmake's job (``make test``).
   in a loop, are matched as patterns: each must match a key the markdown uses);
 * every figure is glued with ``display=False`` and closed in the same cell,
   so it appears once on the page (chapter 4 once showed each figure twice);
-* the code cells are formatted by ruff at 80 columns (so they fit the column).
+* the code cells are formatted by ruff at 80 columns (so they fit the column);
+* no markdown cell of a chapter types a number of the paper's gel stroke
+  (0.903, 0.047, 0.077, 0.026) or its r_f (0.0375): they are glued from
+  :mod:`helixswim.paper.parameters`, their one source;
+* no chapter reads a constant (an UPPER_CASE name) from a claims module: the
+  parameters and grids a chapter shares with its claims live in
+  :mod:`helixswim.paper.parameters` or in the analysis module that owns the
+  computation, and both import them from there (issue 11).
 """
 
 from __future__ import annotations
@@ -30,10 +37,10 @@ import pytest
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 #: the chapters, whose code cells the narrative limits apply to
-CHAPTERS = ["ch1_kinematics", "ch2_small_radius", "ch3_motility_maps", "ch4_symmetry_breaking", "ch5_beyond_rft",
-            "explore"]
 #: every notebook of the book (the structural checks apply to all of them)
 NOTEBOOKS = sorted(p.stem for p in BOOK.glob("*.ipynb"))
+#: the chapters (every ``ch*`` notebook, so that a new chapter is covered) and the explore page
+CHAPTERS = [n for n in NOTEBOOKS if n.startswith("ch")] + ["explore"]
 #: issue 11's targets for the code cells of a chapter (non-blank lines)
 MEDIAN_LINES, MAX_LINES = 5, 15
 #: the line length of the formatter run over the notebooks (issue 14)
@@ -43,11 +50,7 @@ LINE_LENGTH = 80
 #: formatting (median / longest non-blank lines). Strict: once a chapter meets the targets, its
 #: entry must go, so the limits are enforced from then on.
 OVER_LENGTH = {
-    "ch1_kinematics": "median 9, longest 10",
-    "ch2_small_radius": "median 13, longest 39",
     "ch3_motility_maps": "median 10.5, longest 31",
-    "ch4_symmetry_breaking": "median 12, longest 25",
-    "ch5_beyond_rft": "median 12.5, longest 20",
     "explore": "median 6.5, longest 12",
 }
 
@@ -179,6 +182,77 @@ def test_every_figure_is_glued_once_and_closed(name):
                 assert disp == "False", f"{name}: figure {key!r} must be glued with display=False"
                 assert ast.unparse(call.args[1]) in closed, f"{name}: figure {key!r} is glued but not closed"
     assert glued == figure_keys, f"{name}: glue:figure keys without a glued figure: {sorted(figure_keys - glued)}"
+
+
+#: the paper's inputs that prose must glue, never type (GEL_STROKE and R_F of paper.parameters)
+_TYPED_INPUTS = re.compile(r"(?<![\d.])0\.(?:903|047|077|026|0375)(?!\d)")
+
+
+def typed_inputs(text: str) -> list[str]:
+    """The gel-stroke and r_f literals typed in a markdown text (empty if none)."""
+    return _TYPED_INPUTS.findall(text)
+
+
+def test_markdown_glues_the_paper_inputs(name):
+    if name not in CHAPTERS:
+        pytest.skip(f"{name} is not a chapter")
+    found = {c["id"]: typed_inputs(_source(c)) for c in _load(name)["cells"] if c["cell_type"] == "markdown"}
+    found = {k: v for k, v in found.items() if v}
+    assert not found, (f"{name}: markdown types the gel stroke or r_f (glue them from paper.parameters): {found}")
+
+
+def test_typed_inputs_checker_can_fail(name):
+    if name != NOTEBOOKS[0]:
+        pytest.skip("the checker is tested once")
+    assert typed_inputs(r"with $\bar\alpha=0.903$ and $r_f=0.0375$.") == ["0.903", "0.0375"]
+    assert typed_inputs("radius 0.026, and (0.077)") == ["0.026", "0.077"]
+    # other numbers that contain the digits are not these inputs
+    assert typed_inputs("10.903, 0.0471, 0.2600, 0.03750 and {glue:text}`ch2-gel-d_rh`") == []
+
+
+def claims_constants(cells) -> list[str]:
+    """UPPER_CASE names a list of cells reads from ``helixswim.paper.claims`` modules (empty if none)."""
+    found, aliases = [], set()
+    trees = [(c.get("id"), _tree(c)) for c in cells if c["cell_type"] == "code"]
+    for cid, tree in trees:  # a module imported in one cell is used in the next ones
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("helixswim.paper.claims"):
+                for a in node.names:
+                    if a.name.isupper():
+                        found.append(f"{cid}: from {node.module} import {a.name}")
+                    else:
+                        aliases.add(a.asname or a.name)
+            elif isinstance(node, ast.Import):
+                aliases |= {a.asname for a in node.names if a.name.startswith("helixswim.paper.claims") and a.asname}
+    for cid, tree in trees:
+        for node in ast.walk(tree):
+            if (isinstance(node, ast.Attribute) and node.attr.isupper() and isinstance(node.value, ast.Name)
+                    and node.value.id in aliases):
+                found.append(f"{cid}: {node.value.id}.{node.attr}")
+    return found
+
+
+#: notebooks that still read a claims constant, with their owner (strict: remove the entry once fixed)
+CLAIMS_CONSTANTS_PENDING: dict[str, str] = {}
+
+
+def test_no_constants_from_the_claims(name, request):
+    if name in CLAIMS_CONSTANTS_PENDING:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=CLAIMS_CONSTANTS_PENDING[name]))
+    found = claims_constants(_load(name)["cells"])
+    assert not found, (f"{name} reads constants from a claims module (move them to paper.parameters or the "
+                       f"analysis studies module, and import them from there): {found}")
+
+
+def test_claims_constants_checker_can_fail(name):
+    if name != NOTEBOOKS[0]:
+        pytest.skip("the checker is tested once")
+    bad = [{"cell_type": "code", "id": "a", "source": "from helixswim.paper.claims import symmetry as c4"},
+           {"cell_type": "code", "id": "b", "source": "from helixswim.paper.claims.sbt import PHASES"},
+           {"cell_type": "code", "id": "c", "source": "x = c4.CONICAL_PHIS"}]
+    good = [{"cell_type": "code", "id": "d", "source": "from helixswim.paper.claims import registered\nregistered()"}]
+    assert claims_constants(bad) == ["b: from helixswim.paper.claims.sbt import PHASES", "c: c4.CONICAL_PHIS"]
+    assert claims_constants(good) == []
 
 
 def _ruff():
