@@ -162,7 +162,8 @@ def dissipation_metric(alpha, rh, *, drag=None):
     return out.reshape(shape.batch_shape + (2, 2))
 
 
-def stroke_measures(params, *, drag=None, n: int = N_SAMPLES, work: bool = True, _clip: bool = False) -> dict:
+def stroke_measures(params, *, drag=None, n: int = N_SAMPLES, work: bool = True, _clip: bool = False,
+                    fields=None) -> dict:
     r"""Net displacements, perimeter and dissipation length of a Fourier loop, with gradients.
 
     Parameters
@@ -170,6 +171,12 @@ def stroke_measures(params, *, drag=None, n: int = N_SAMPLES, work: bool = True,
     work : bool
         Also compute the dissipation length and its gradient (about 40 % of
         the cost); if False they are NaN.
+    fields : object, optional
+        Where the connection, its curl and the dissipation metric come from:
+        an object with methods ``connection_and_curl(alpha, rh)`` and
+        ``metric(alpha, rh)`` returning what :func:`connection_and_curl` and
+        :func:`dissipation_metric` return (e.g. an interpolant of a drag law's
+        maps, :mod:`helixswim.analysis.sbt_optimal`). Default: the drag law itself.
 
     Returns
     -------
@@ -188,7 +195,10 @@ def stroke_measures(params, *, drag=None, n: int = N_SAMPLES, work: bool = True,
         rh, al = np.clip(rh, 1e-3, 2 * RH_MAX), np.clip(al, 1e-4, 1 - 1e-4)
     if np.any(rh <= 0) or np.any(al <= 0) or np.any(al >= 1):
         raise ValueError("Fourier loop leaves the domain alpha in (0, 1), rh > 0")
-    m, curl = connection_and_curl(al, rh, drag=drag)
+    if fields is None:
+        m, curl = connection_and_curl(al, rh, drag=drag)
+    else:
+        m, curl = fields.connection_and_curl(al, rh)
     dt = 2 * np.pi / n
     vel = m @ np.stack([rd, ad], axis=-1)[..., None]
     disp = vel[..., 0].sum(axis=0) * dt
@@ -204,9 +214,10 @@ def stroke_measures(params, *, drag=None, n: int = N_SAMPLES, work: bool = True,
     # dissipation length L_G and its gradient; dG/dq by central differences of
     # G on the loop (a Jacobian for the optimiser: accurate to ~1e-9, not used as a result)
     hr, ha = 1e-6 * rh, 1e-6
-    g_all = dissipation_metric(
+    metric = (lambda a_, r_: dissipation_metric(a_, r_, drag=drag)) if fields is None else fields.metric
+    g_all = metric(
         np.concatenate([al, al, al, al + ha, al - ha]),
-        np.concatenate([rh, rh + hr, rh - hr, rh, rh]), drag=drag,
+        np.concatenate([rh, rh + hr, rh - hr, rh, rh]),
     ).reshape(5, n, 2, 2)
     g = g_all[0]
     dg_r = (g_all[1] - g_all[2]) / (2 * hr)[:, None, None]
@@ -248,7 +259,8 @@ class StrokeOptimum:
 
 def optimise_stroke(start, *, target: str = "dY", constraint: str = "perimeter", level: float,
                     zero_rotation: bool = False, drag=None, n: int = N_SAMPLES, maxiter: int = 200,
-                    scale: float | None = None, keep_best: bool = False) -> StrokeOptimum:
+                    scale: float | None = None, keep_best: bool = False, fields=None,
+                    inequality=None) -> StrokeOptimum:
     r"""Maximise :math:`|\Delta Y|` or :math:`|\Delta\theta|` over Fourier loops under a size constraint (SLSQP).
 
     Parameters
@@ -277,6 +289,12 @@ def optimise_stroke(start, *, target: str = "dY", constraint: str = "perimeter",
         met, size constraint within 1e-3, rescaled exactly onto it) when it
         beats the final iterate: SLSQP's iterates are not monotone, and a run
         stopped at ``maxiter`` can end below where it passed.
+    fields : object, optional
+        Source of the connection and metric (see :func:`stroke_measures`).
+    inequality : callable, optional
+        Further constraints ``p -> (g, dg/dp)``, held at g >= 0 on the whole
+        loop (e.g. a model's admissible set: a least coil gap); the best
+        feasible iterate of ``keep_best`` must meet them too.
 
     Returns
     -------
@@ -295,7 +313,7 @@ def optimise_stroke(start, *, target: str = "dY", constraint: str = "perimeter",
     if not level > 0:
         raise ValueError(f"level must be > 0; got {level!r}")
     p0 = np.asarray(start, float)
-    m0 = stroke_measures(p0, drag=drag, n=n, work=constraint == "work")
+    m0 = stroke_measures(p0, drag=drag, n=n, work=constraint == "work", fields=fields)
     sign = 1.0 if m0[target] >= 0 else -1.0
     pr0, _ = _split(p0)
     k = (pr0.size - 1) // 2
@@ -310,7 +328,7 @@ def optimise_stroke(start, *, target: str = "dY", constraint: str = "perimeter",
         key = p.tobytes()
         if key not in cache:
             cache.clear()
-            cache[key] = stroke_measures(p, drag=drag, n=n, work=constraint == "work", _clip=True)
+            cache[key] = stroke_measures(p, drag=drag, n=n, work=constraint == "work", _clip=True, fields=fields)
         return cache[key]
 
     scale = (abs(m0[target]) if scale is None else float(check_positive(scale, "scale"))) + 1e-12
@@ -323,6 +341,8 @@ def optimise_stroke(start, *, target: str = "dY", constraint: str = "perimeter",
                      "jac": lambda p: meas(p)["grad_work_length"] / level})
     if zero_rotation:
         cons.append({"type": "eq", "fun": lambda p: meas(p)["dtheta"], "jac": lambda p: meas(p)["grad_dtheta"]})
+    if inequality is not None:
+        cons.append({"type": "ineq", "fun": lambda p: inequality(p)[0], "jac": lambda p: inequality(p)[1]})
 
     size_key = "perimeter" if constraint == "perimeter" else "work_length"
     best = {"value": -np.inf, "p": None}
@@ -330,7 +350,8 @@ def optimise_stroke(start, *, target: str = "dY", constraint: str = "perimeter",
     def fun(p):
         mm = meas(p)
         if keep_best and np.all(a_ineq @ p + b_ineq >= 0) and abs(mm[size_key] / level - 1) < 1e-3 \
-                and (not zero_rotation or abs(mm["dtheta"]) < 1e-4 * scale) and sign * mm[target] > best["value"]:
+                and (not zero_rotation or abs(mm["dtheta"]) < 1e-4 * scale) and sign * mm[target] > best["value"] \
+                and (inequality is None or np.all(inequality(p)[0] >= 0)):
             best.update(value=sign * mm[target], p=np.array(p))
         return -sign * mm[target] / scale, -sign * mm["grad_" + target] / scale
 
@@ -340,19 +361,19 @@ def optimise_stroke(start, *, target: str = "dY", constraint: str = "perimeter",
     results = []
     for cand in candidates:
         try:
-            x = _restore(cand, constraint, level, drag, n)
-            results.append((x, stroke_measures(x, drag=drag, n=n, work=constraint == "work")))
+            x = _restore(cand, constraint, level, drag, n, fields)
+            results.append((x, stroke_measures(x, drag=drag, n=n, work=constraint == "work", fields=fields)))
         except ValueError:  # the final iterate left the domain; the best feasible one may not have
             continue
     if not results:
         raise ValueError("the optimiser ended outside the domain and visited no feasible point")
     x, final = max(results, key=lambda xm: sign * xm[1][target])
     if constraint != "work":  # the optimum's measures in full (its dissipation length too), as before
-        final = stroke_measures(x, drag=drag, n=n)
+        final = stroke_measures(x, drag=drag, n=n, fields=fields)
     return StrokeOptimum(x, target, constraint, final[target], final, bool(res.success), str(res.message))
 
 
-def _restore(p, constraint, level, drag, n):
+def _restore(p, constraint, level, drag, n, fields=None):
     """Scale the loop about its mean shape until the size constraint holds to 1e-10 (secant steps).
 
     SLSQP stopped after ``maxiter`` meets its equality constraint only
@@ -367,10 +388,10 @@ def _restore(p, constraint, level, drag, n):
         return np.concatenate([qr, qa])
 
     work = constraint == "work"
-    f0, v0 = 1.0, stroke_measures(p, drag=drag, n=n, work=work)[key]
+    f0, v0 = 1.0, stroke_measures(p, drag=drag, n=n, work=work, fields=fields)[key]
     f1 = level / v0
     for _ in range(8):
-        v1 = stroke_measures(scaled(f1), drag=drag, n=n, work=work)[key]
+        v1 = stroke_measures(scaled(f1), drag=drag, n=n, work=work, fields=fields)[key]
         if abs(v1 - level) <= 1e-10 * level:
             break
         f0, v0, f1 = f1, v1, f1 + (level - v1) * (f1 - f0) / (v1 - v0)

@@ -1,0 +1,340 @@
+r"""The best strokes slender-body theory allows: optimal loops under SBT inside its admissible set.
+
+Chapter 3's optima (:mod:`helixswim.analysis.optimal`, RFT) reach helices whose
+coils touch, where slender-body theory does not apply. Here the same
+multistart optimisation runs under :class:`~helixswim.models.sbt.SBT` with the
+admissible set imposed as a constraint on every sample of the loop.
+
+Constraint
+----------
+The least distance between non-adjacent points of a helix (points further
+apart in arclength than :math:`\pi/\kappa`, the rule of
+:func:`helixswim.models.sbt.geometry_metrics`) depends only on their arclength
+separation :math:`\Delta`:
+
+.. math::
+    d(\alpha, r_h) = \min_{\pi/\kappa\le\Delta\le 2}
+    \sqrt{\alpha^2\Delta^2 + 4r_h^2\sin^2(k\Delta/2)},\qquad
+    k=\sqrt{1-\alpha^2}/r_h,\ \kappa = r_h k^2 ,
+
+(:func:`helix_gap`; the exact minimum, never above the sampled one SBT checks).
+The loop must keep :math:`d\ge c\,r_f` at every sample, with :data:`GAP_C`
+:math:`c = 4`: SBT rejects below 3 r_f and warns below 4 r_f; its operator was
+measured to lose positivity at 2.7--2.8 r_f on r_h = 0.1 helices, and in the
+band 3--4 r_f the regularised modes carry several per cent of the force. So
+c = 4 is the edge of the range where the model is trusted, not merely
+accepted. The sensitivity is measured at 2c = 8.
+
+Surrogate
+---------
+The optimiser needs the connection, its curl and the dissipation metric on
+the loop many times; complex-step SBT costs about 30 times a plain solve. The
+SBT connection and metric are therefore tabulated once (cached) on a grid in
+:math:`(\ln r_h, \alpha)` and interpolated by bicubic splines, whose
+derivatives give the curl. Where the gap is below 3 r_f (outside the model,
+where an unchecked solve is meaningless) each column is continued at its
+value on the first admissible row; the constraint keeps loops at least one
+r_f of gap (several grid rows) away from that seam. Every optimum is then
+re-evaluated with the exact SBT connection (line integral, checked law: it
+refuses inadmissible loops) and those exact values are what is reported; the
+surrogate's error is reported alongside.
+
+References
+----------
+Koens et al., Eq. (displacements) for the line integral; chapter 3 of the book
+for the RFT optima.
+"""
+
+from __future__ import annotations
+
+import sys
+import warnings
+
+import numpy as np
+from scipy.interpolate import RectBivariateSpline
+from scipy.optimize import minimize
+
+from ..drag import RangeWarning
+from ..models.sbt import GAP_REJECT, SBT
+from ..paper.parameters import GEL_STROKE as _G
+from ..paper.parameters import R_F
+from ..strokes import net_displacement
+from ..tools.cache import cached_arrays
+from .motility import connection
+from .optimal import (ALPHA_MARGIN, _basis, _restore, _split, dissipation_metric, ellipse_params, fourier_loop,
+                      gel_comparison, optimise_stroke, random_starts, stroke_measures)
+
+__all__ = ["GAP_C", "helix_gap", "SBTFields", "sbt_fields", "loop_gap", "exact_measures", "sbt_optima"]
+
+#: least coil gap in units of r_f imposed along the loop (module notes)
+GAP_C = 4.0
+#: range of the tabulated maps: r_h in [RH_LO, RH_HI], alpha in [ALPHA_MARGIN, 1 - ALPHA_MARGIN]
+RH_LO, RH_HI = 0.03, 1.0
+
+
+def helix_gap(alpha, rh, *, n_scan: int = 96):
+    r"""Least distance between non-adjacent points of the helix (alpha, r_h) (module notes); inf if none.
+
+    Parameters
+    ----------
+    alpha : array_like
+        In (0, 1).
+    rh : array_like
+        In (0, inf).
+    n_scan : int
+        Scan points over the separation before a golden-section refinement.
+
+    Raises
+    ------
+    ValueError
+        For alpha outside (0, 1) or r_h <= 0.
+    """
+    a, r = np.broadcast_arrays(np.asarray(alpha, float), np.asarray(rh, float))
+    if np.any(~(a > 0) | ~(a < 1)):
+        raise ValueError("alpha must lie in (0, 1)")
+    if np.any(~(r > 0)):
+        raise ValueError("rh must be > 0")
+    k = np.sqrt(1 - a * a) / r
+    lo = np.pi * r / (1 - a * a)  # pi / kappa
+    out = np.full(a.shape, np.inf)
+    has = lo < 2.0
+    if not np.any(has):
+        return out
+    a_, k_, r_, lo_ = a[has], k[has], r[has], lo[has]
+
+    def d2(delta):
+        return (a_ * delta) ** 2 + 4 * r_ ** 2 * np.sin(0.5 * k_ * delta) ** 2
+
+    grid = lo_[None] + (2.0 - lo_)[None] * np.linspace(0, 1, n_scan)[:, None]
+    vals = d2(grid)
+    j = np.argmin(vals, axis=0)
+    left = np.maximum(grid[np.maximum(j - 1, 0), np.arange(j.size)], lo_)
+    right = np.minimum(grid[np.minimum(j + 1, n_scan - 1), np.arange(j.size)], 2.0)
+    g = 0.5 * (np.sqrt(5) - 1)
+    for _ in range(40):  # golden section on the bracketing pair of scan cells
+        x1, x2 = right - g * (right - left), left + g * (right - left)
+        smaller = d2(x1) < d2(x2)
+        right, left = np.where(smaller, x2, right), np.where(smaller, left, x1)
+    best = np.minimum(d2(0.5 * (left + right)), vals.min(axis=0))
+    out[has] = np.sqrt(best)
+    return out
+
+
+class SBTFields:
+    """Spline interpolant of SBT's connection and dissipation metric on a (ln r_h, alpha) grid.
+
+    Has the ``connection_and_curl`` and ``metric`` methods that
+    :func:`helixswim.analysis.optimal.stroke_measures` accepts as ``fields``.
+    """
+
+    def __init__(self, table: dict):
+        x, y = table["x"], table["alpha"]
+        m, g = table["connection"], table["metric"]
+        self.x, self.alpha = x, y
+        self._m = [[RectBivariateSpline(x, y, m[:, :, i, j]) for j in range(2)] for i in range(2)]
+        self._g = {(i, j): RectBivariateSpline(x, y, g[:, :, i, j]) for i, j in ((0, 0), (0, 1), (1, 1))}
+
+    def connection_and_curl(self, alpha, rh):
+        """(M, curl) at the points, shapes B + (2, 2) and B + (2,), as :func:`connection_and_curl`."""
+        a, r = np.asarray(alpha, float), np.asarray(rh, float)
+        x = np.log(r)
+        m = np.empty(a.shape + (2, 2))
+        curl = np.empty(a.shape + (2,))
+        for i in range(2):
+            for j in range(2):
+                m[..., i, j] = self._m[i][j].ev(x, a)
+            # curl = d M_{i,alpha} / d r_h - d M_{i,r} / d alpha, with d/d r_h = (1/r_h) d/dx
+            curl[..., i] = self._m[i][1].ev(x, a, dx=1) / r - self._m[i][0].ev(x, a, dy=1)
+        return m, curl
+
+    def metric(self, alpha, rh):
+        """Dissipation metric G at the points, B + (2, 2), as :func:`dissipation_metric`."""
+        a, x = np.asarray(alpha, float), np.log(np.asarray(rh, float))
+        g = np.empty(a.shape + (2, 2))
+        g[..., 0, 0] = self._g[0, 0].ev(x, a)
+        g[..., 1, 1] = self._g[1, 1].ev(x, a)
+        g[..., 0, 1] = g[..., 1, 0] = self._g[0, 1].ev(x, a)
+        return g
+
+
+def sbt_fields(*, r_f: float = R_F, n_x: int = 56, n_alpha: int = 80) -> SBTFields:
+    """The SBT connection and metric tabulated on an n_x x n_alpha grid (cached); see the module notes."""
+    law = SBT(r_f)
+    x = np.linspace(np.log(RH_LO), np.log(RH_HI), n_x)
+    y = np.linspace(ALPHA_MARGIN, 1 - ALPHA_MARGIN, n_alpha)
+
+    def compute():
+        xx, yy = np.meshgrid(x, y, indexing="ij")
+        inside = helix_gap(yy, np.exp(xx)) >= GAP_REJECT * r_f
+        m = np.full(xx.shape + (2, 2), np.nan)
+        g = np.full(xx.shape + (2, 2), np.nan)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RangeWarning)
+            for i in range(n_x):  # one column of r_h at a time: progress for the cold run
+                ok = inside[i]
+                m[i, ok] = connection(yy[i, ok], np.exp(xx[i, ok]), drag=law.unchecked())
+                g[i, ok] = dissipation_metric(yy[i, ok], np.exp(xx[i, ok]), drag=law.unchecked())
+                first = int(np.argmax(ok))
+                m[i, :first], g[i, :first] = m[i, first], g[i, first]  # continue below the seam
+                if i % 8 == 7:
+                    print(f"sbt_fields: column {i + 1}/{n_x}", file=sys.stderr, flush=True)
+        return {"x": x, "alpha": y, "connection": m, "metric": g, "inside": inside}
+
+    return SBTFields(cached_arrays("sbt_fields", (r_f, n_x, n_alpha, x, y), compute))
+
+
+def _loop_samples(params, n):
+    pr, pa = _split(params)
+    b, _ = _basis((pr.size - 1) // 2, n)
+    return b @ pr, b @ pa, b
+
+
+def loop_gap(params, *, n: int = 64):
+    """Least :func:`helix_gap` over n samples of the Fourier loop (inf if no sample has coils)."""
+    rh, al, _ = _loop_samples(params, n)
+    return float(helix_gap(np.clip(al, 1e-6, 1 - 1e-6), np.maximum(rh, 1e-6)).min())
+
+
+def _gap_inequality(c, r_f, n):
+    """p -> (g, dg/dp): gap / (c r_f) - 1 >= 0 and r_h in [RH_LO, RH_HI] on every sample."""
+
+    def fun(p):
+        rh, al, b = _loop_samples(p, n)
+        al_c, rh_c = np.clip(al, 1e-6, 1 - 1e-6), np.maximum(rh, 1e-6)
+        cap = 10.0  # an infinite gap (less than a turn) is capped: smooth enough, and always feasible
+        d = np.minimum(helix_gap(al_c, rh_c), cap)
+        h_a, h_r = 1e-6, 1e-6 * rh_c
+        d_a = (np.minimum(helix_gap(np.clip(al_c + h_a, 1e-6, 1 - 1e-6), rh_c), cap)
+               - np.minimum(helix_gap(np.clip(al_c - h_a, 1e-6, 1 - 1e-6), rh_c), cap)) / (2 * h_a)
+        d_r = (np.minimum(helix_gap(al_c, rh_c + h_r), cap) - np.minimum(helix_gap(al_c, rh_c - h_r), cap)) / (2 * h_r)
+        s = c * r_f
+        zero = np.zeros_like(b)
+        g = np.concatenate([d / s - 1, rh - RH_LO, RH_HI - rh])
+        jac = np.vstack([np.hstack([(d_r / s)[:, None] * b, (d_a / s)[:, None] * b]),
+                         np.hstack([b, zero]), np.hstack([-b, zero])])
+        return g, jac
+
+    return fun
+
+
+def exact_measures(params, *, r_f: float = R_F, n: int = 64, work: bool = False) -> np.ndarray:
+    """(dY, dtheta, perimeter, L_G) of the loop with the exact SBT connection (checked law: refuses
+    loops outside its range); dY, dtheta by the periodic trapezoidal line integral on n samples."""
+    rh, al, _ = _loop_samples(params, n)
+    pr, pa = _split(params)
+    _, db = _basis((pr.size - 1) // 2, n)
+    qd = np.stack([db @ pr, db @ pa], axis=-1)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RangeWarning)
+        m = connection(al, rh, drag=SBT(r_f))
+        disp = (m @ qd[..., None])[..., 0].sum(axis=0) * 2 * np.pi / n
+        lg = np.nan
+        if work:
+            g = dissipation_metric(al, rh, drag=SBT(r_f))
+            lg = np.sqrt(np.einsum("ni,nij,nj->n", qd, g, qd)).sum() * 2 * np.pi / n
+    return np.array([disp[0], disp[1], np.hypot(qd[:, 0], qd[:, 1]).sum() * 2 * np.pi / n, lg])
+
+
+def _admissible_starts(n_random, level, seed, c, r_f, n, n_harm):
+    """The first n_random of :func:`random_starts` (drawn in a fixed order) that keep the gap c r_f."""
+    pool = random_starts(12 * n_random, level=level, seed=seed, n_harm=n_harm, n=n, rh_range=(0.05, 0.6))
+    ok = [p for p in pool if loop_gap(p, n=n) >= c * r_f and _loop_samples(p, n)[0].max() <= RH_HI]
+    if len(ok) < n_random:
+        raise ValueError(f"only {len(ok)} admissible random starts at gap {c} r_f; raise the pool")
+    return np.array(ok[:n_random])
+
+
+def _project(p, c, r_f, n, constraint, level, fields):
+    """The admissible loop nearest (in Fourier coefficients) to p at the same size (SLSQP)."""
+    ineq = _gap_inequality(c, r_f, n)
+    key = "perimeter" if constraint == "perimeter" else "work_length"
+    work = constraint == "work"
+    cons = [{"type": "ineq", "fun": lambda q: ineq(q)[0], "jac": lambda q: ineq(q)[1]},
+            {"type": "eq", "fun": lambda q: stroke_measures(q, n=n, work=work, fields=fields, _clip=True)[key] / level - 1,
+             "jac": lambda q: stroke_measures(q, n=n, work=work, fields=fields, _clip=True)["grad_" + key] / level}]
+    res = minimize(lambda q: (np.sum((q - p) ** 2), 2 * (q - p)), p, jac=True, method="SLSQP",
+                   constraints=cons, options={"maxiter": 100, "ftol": 1e-12})
+    return res.x
+
+
+def sbt_optima(*, c: float = GAP_C, r_f: float = R_F, n_random: int = 7, seed: int = 0, n: int = 64,
+               maxiter: int = 60) -> dict[str, np.ndarray]:
+    r"""Multistart SBT optima of :math:`|\Delta Y|` and :math:`|\Delta\theta|` at the gel loop's perimeter and work (cached).
+
+    Parameters
+    ----------
+    c : float
+        Least coil gap in units of r_f along the loop, >= 3 (SBT's own limit).
+    r_f : float
+    n_random : int
+        Random Fourier starts (admissible at gap c r_f), >= 1; with the gel loop
+        ``n_random + 1`` starts.
+    seed : int
+    n : int
+        Time samples of the loops.
+    maxiter : int
+        SLSQP iterations per start.
+
+    Returns
+    -------
+    dict of ndarray
+        For each case ``"<target>-<constraint>"`` (target dY or dtheta,
+        constraint perimeter or work): ``<case>:starts`` and ``<case>:params``
+        (m, p); ``<case>:surrogate`` (m,) the signed optimum on the surrogate;
+        ``<case>:exact`` (m, 4) the exact SBT (dY, dtheta, perimeter, L_G) of
+        each optimum (NaN where the optimiser failed); ``<case>:start_exact``
+        (m, 4) the same at the starts; ``<case>:gap`` (m,) least gap / r_f of
+        each optimum; ``<case>:rft`` (4,) chapter 3's RFT optimum of the case
+        under exact SBT after projection into the admissible set, and
+        ``<case>:rft_params`` that projected loop; ``gel`` (4,) the gel loop's
+        exact SBT measures; ``check`` (2,): net_displacement of the best
+        dtheta-perimeter optimum (dY, dtheta) with the full lab-frame integration.
+    """
+    if not c >= GAP_REJECT:
+        raise ValueError(f"c must be >= {GAP_REJECT} (SBT's own gap limit, in units of r_f); got {c!r}")
+    if int(n_random) != n_random or n_random < 1:
+        raise ValueError(f"n_random must be an integer >= 1; got {n_random!r}")
+    gel = ellipse_params(_G["rh_bar"], _G["d_rh"], _G["alpha_bar"], _G["d_alpha"])
+    n_harm = (gel.size // 2 - 1) // 2
+    rft = gel_comparison()
+
+    def compute():
+        fields = sbt_fields(r_f=r_f)
+        m_gel = stroke_measures(gel, n=n, fields=fields)
+        out = {"gel": exact_measures(gel, r_f=r_f, n=n, work=True)}
+        ineq = _gap_inequality(c, r_f, n)
+        for constraint in ("perimeter", "work"):
+            level = m_gel["perimeter" if constraint == "perimeter" else "work_length"]
+            starts = np.vstack([gel[None], _admissible_starts(n_random, m_gel["perimeter"], seed, c, r_f, n, n_harm)])
+            if constraint == "work":  # the same loops, rescaled to the gel loop's work
+                starts = np.array([_restore(p, "work", level, None, n, fields) for p in starts])
+            for target in ("dY", "dtheta"):
+                case = f"{target}-{constraint}"
+                params, sur, ex, sx, gaps = [], [], [], [], []
+                for i, p0 in enumerate(starts):
+                    sx.append(exact_measures(p0, r_f=r_f, n=n, work=True))
+                    try:
+                        opt = optimise_stroke(p0, target=target, constraint=constraint, level=level, n=n,
+                                              maxiter=maxiter, scale=abs(m_gel[target]), keep_best=True,
+                                              fields=fields, inequality=ineq)
+                        e = exact_measures(opt.params, r_f=r_f, n=n, work=True)
+                        params.append(opt.params), sur.append(opt.value), ex.append(e)
+                        gaps.append(loop_gap(opt.params, n=4 * n) / r_f)
+                    except ValueError:  # left the domain, or SBT refused the optimum: a failed start
+                        params.append(np.full_like(p0, np.nan)), sur.append(np.nan)
+                        ex.append(np.full(4, np.nan)), gaps.append(np.nan)
+                    print(f"sbt_optima c={c:g} {case}: start {i + 1}/{len(starts)}", file=sys.stderr, flush=True)
+                proj = _project(rft[case], c, r_f, n, constraint, level, fields)
+                out.update({case + ":starts": starts, case + ":params": np.array(params),
+                            case + ":surrogate": np.array(sur), case + ":exact": np.array(ex),
+                            case + ":start_exact": np.array(sx), case + ":gap": np.array(gaps),
+                            case + ":rft_params": proj, case + ":rft": exact_measures(proj, r_f=r_f, n=n, work=True)})
+        ex = out["dtheta-perimeter:exact"][:, 1]
+        best = out["dtheta-perimeter:params"][int(np.nanargmax(np.abs(ex)))]
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RangeWarning)
+            out["check"] = np.array(net_displacement(fourier_loop(best), drag=SBT(r_f), rtol=1e-8))
+        return out
+
+    parts = (c, r_f, n_random, seed, n, maxiter, gel, *(rft[k] for k in sorted(rft)))
+    return cached_arrays("sbt_optima", parts, compute)
