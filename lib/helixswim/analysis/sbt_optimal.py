@@ -30,10 +30,10 @@ Surrogate
 The optimiser needs the connection, its curl and the dissipation metric on
 the loop many times; complex-step SBT costs about 30 times a plain solve. The
 SBT connection and metric are therefore tabulated once (cached) on a grid in
-:math:`(\ln r_h, \alpha)` and interpolated by bicubic splines, whose
-derivatives give the curl. Where the gap is below 3 r_f (outside the model,
-where an unchecked solve is meaningless) each column is continued at its
-value on the first admissible row; the constraint keeps loops at least one
+:math:`(\ln r_h, \arccos\alpha)` and interpolated by bicubic splines, whose
+derivatives give the curl (:class:`SBTFields`). Where the gap is below 3 r_f
+(outside the model, where an unchecked solve is meaningless) each column is
+continued at its value on the nearest admissible row; the constraint keeps loops at least one
 r_f of gap (several grid rows) away from that seam. Every optimum is then
 re-evaluated with the exact SBT connection (line integral, checked law: it
 refuses inadmissible loops) and those exact values are what is reported; the
@@ -64,7 +64,8 @@ from .motility import connection
 from .optimal import (ALPHA_MARGIN, _basis, _restore, _split, dissipation_metric, ellipse_params, fourier_loop,
                       gel_comparison, optimise_stroke, random_starts, stroke_measures)
 
-__all__ = ["GAP_C", "helix_gap", "SBTFields", "sbt_fields", "loop_gap", "exact_measures", "sbt_optima"]
+__all__ = ["GAP_C", "helix_gap", "SBTFields", "sbt_fields", "sbt_map_grid", "loop_gap", "exact_measures", "sbt_optima",
+           "optima_summary", "best_params"]
 
 #: least coil gap in units of r_f imposed along the loop (module notes)
 GAP_C = 4.0
@@ -111,7 +112,7 @@ def helix_gap(alpha, rh, *, n_scan: int = 96):
     left = np.maximum(grid[np.maximum(j - 1, 0), np.arange(j.size)], lo_)
     right = np.minimum(grid[np.minimum(j + 1, n_scan - 1), np.arange(j.size)], 2.0)
     g = 0.5 * (np.sqrt(5) - 1)
-    for _ in range(40):  # golden section on the bracketing pair of scan cells
+    for _ in range(30):  # golden section (bracket shrinks by 0.618^30 ~ 5e-7) on the bracketing pair of scan cells
         x1, x2 = right - g * (right - left), left + g * (right - left)
         smaller = d2(x1) < d2(x2)
         right, left = np.where(smaller, x2, right), np.where(smaller, left, x1)
@@ -121,66 +122,104 @@ def helix_gap(alpha, rh, *, n_scan: int = 96):
 
 
 class SBTFields:
-    """Spline interpolant of SBT's connection and dissipation metric on a (ln r_h, alpha) grid.
+    r"""Spline interpolant of SBT's connection and dissipation metric (module notes).
 
+    Tabulated in :math:`(x, \beta) = (\ln r_h, \arccos\alpha)`, where the maps are
+    smooth up to the straight rod: the alpha-column of the connection grows like
+    :math:`1/\sin\beta` as alpha -> 1, but the one-form
+    :math:`M_r\,dr_h + M_\alpha\,d\alpha = (r_h M_r)\,dx - (\sin\beta\,M_\alpha)\,d\beta`
+    has smooth coefficients. With :math:`A = r_hM_r`, :math:`B = -\sin\beta\,M_\alpha`
+    the curl is :math:`(\partial_x B - \partial_\beta A)/(-r_h\sin\beta)`; the metric
+    is tabulated as :math:`J^T\mathsf GJ`, :math:`J = \mathrm{diag}(r_h, -\sin\beta)`.
     Has the ``connection_and_curl`` and ``metric`` methods that
     :func:`helixswim.analysis.optimal.stroke_measures` accepts as ``fields``.
     """
 
     def __init__(self, table: dict):
-        x, y = table["x"], table["alpha"]
-        m, g = table["connection"], table["metric"]
-        self.x, self.alpha = x, y
-        self._m = [[RectBivariateSpline(x, y, m[:, :, i, j]) for j in range(2)] for i in range(2)]
-        self._g = {(i, j): RectBivariateSpline(x, y, g[:, :, i, j]) for i, j in ((0, 0), (0, 1), (1, 1))}
+        x, b = table["x"], table["beta"]
+        m, g = table["one_form"], table["metric"]
+        self.x, self.beta = x, b
+        self._m = [[RectBivariateSpline(x, b, m[:, :, i, j]) for j in range(2)] for i in range(2)]
+        self._g = {(i, j): RectBivariateSpline(x, b, g[:, :, i, j]) for i, j in ((0, 0), (0, 1), (1, 1))}
+
+    @staticmethod
+    def _coords(alpha, rh):
+        a, r = np.asarray(alpha, float), np.asarray(rh, float)
+        beta = np.arccos(np.clip(a, -1.0, 1.0))
+        return np.log(r), beta, r, np.sin(beta)
 
     def connection_and_curl(self, alpha, rh):
         """(M, curl) at the points, shapes B + (2, 2) and B + (2,), as :func:`connection_and_curl`."""
-        a, r = np.asarray(alpha, float), np.asarray(rh, float)
-        x = np.log(r)
-        m = np.empty(a.shape + (2, 2))
-        curl = np.empty(a.shape + (2,))
+        x, b, r, sb = self._coords(alpha, rh)
+        m = np.empty(x.shape + (2, 2))
+        curl = np.empty(x.shape + (2,))
         for i in range(2):
-            for j in range(2):
-                m[..., i, j] = self._m[i][j].ev(x, a)
-            # curl = d M_{i,alpha} / d r_h - d M_{i,r} / d alpha, with d/d r_h = (1/r_h) d/dx
-            curl[..., i] = self._m[i][1].ev(x, a, dx=1) / r - self._m[i][0].ev(x, a, dy=1)
+            m[..., i, 0] = self._m[i][0].ev(x, b) / r
+            m[..., i, 1] = -self._m[i][1].ev(x, b) / sb
+            curl[..., i] = (self._m[i][1].ev(x, b, dx=1) - self._m[i][0].ev(x, b, dy=1)) / (-r * sb)
         return m, curl
 
     def metric(self, alpha, rh):
         """Dissipation metric G at the points, B + (2, 2), as :func:`dissipation_metric`."""
-        a, x = np.asarray(alpha, float), np.log(np.asarray(rh, float))
-        g = np.empty(a.shape + (2, 2))
-        g[..., 0, 0] = self._g[0, 0].ev(x, a)
-        g[..., 1, 1] = self._g[1, 1].ev(x, a)
-        g[..., 0, 1] = g[..., 1, 0] = self._g[0, 1].ev(x, a)
+        x, b, r, sb = self._coords(alpha, rh)
+        g = np.empty(x.shape + (2, 2))
+        g[..., 0, 0] = self._g[0, 0].ev(x, b) / r**2
+        g[..., 1, 1] = self._g[1, 1].ev(x, b) / sb**2
+        g[..., 0, 1] = g[..., 1, 0] = -self._g[0, 1].ev(x, b) / (r * sb)
         return g
 
 
-def sbt_fields(*, r_f: float = R_F, n_x: int = 56, n_alpha: int = 80) -> SBTFields:
-    """The SBT connection and metric tabulated on an n_x x n_alpha grid (cached); see the module notes."""
+def sbt_fields(*, r_f: float = R_F, n_x: int = 56, n_beta: int = 72) -> SBTFields:
+    """The SBT connection and metric tabulated on an n_x x n_beta grid (cached); see :class:`SBTFields`."""
     law = SBT(r_f)
     x = np.linspace(np.log(RH_LO), np.log(RH_HI), n_x)
-    y = np.linspace(ALPHA_MARGIN, 1 - ALPHA_MARGIN, n_alpha)
+    b = np.linspace(np.arccos(1 - ALPHA_MARGIN), np.arccos(ALPHA_MARGIN), n_beta)
 
     def compute():
-        xx, yy = np.meshgrid(x, y, indexing="ij")
-        inside = helix_gap(yy, np.exp(xx)) >= GAP_REJECT * r_f
+        xx, bb = np.meshgrid(x, b, indexing="ij")
+        rr, aa, sb = np.exp(xx), np.cos(bb), np.sin(bb)
+        inside = helix_gap(aa, rr) >= GAP_REJECT * r_f
         m = np.full(xx.shape + (2, 2), np.nan)
         g = np.full(xx.shape + (2, 2), np.nan)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RangeWarning)
             for i in range(n_x):  # one column of r_h at a time: progress for the cold run
                 ok = inside[i]
-                m[i, ok] = connection(yy[i, ok], np.exp(xx[i, ok]), drag=law.unchecked())
-                g[i, ok] = dissipation_metric(yy[i, ok], np.exp(xx[i, ok]), drag=law.unchecked())
-                first = int(np.argmax(ok))
-                m[i, :first], g[i, :first] = m[i, first], g[i, first]  # continue below the seam
+                mm = connection(aa[i, ok], rr[i, ok], drag=law.unchecked())
+                gg = dissipation_metric(aa[i, ok], rr[i, ok], drag=law.unchecked())
+                jac = np.zeros((ok.sum(), 2, 2))
+                jac[:, 0, 0], jac[:, 1, 1] = rr[i, ok], -sb[i, ok]
+                m[i, ok] = mm @ jac  # coefficients of the one-form in (x, beta)
+                g[i, ok] = np.swapaxes(jac, -1, -2) @ gg @ jac
+                idx = np.flatnonzero(ok)  # outside the model: continued at the nearest admissible row
+                near = idx[np.argmin(np.abs(np.arange(n_beta)[:, None] - idx[None, :]), axis=1)]
+                m[i], g[i] = m[i, near], g[i, near]
                 if i % 8 == 7:
                     print(f"sbt_fields: column {i + 1}/{n_x}", file=sys.stderr, flush=True)
-        return {"x": x, "alpha": y, "connection": m, "metric": g, "inside": inside}
+        return {"x": x, "beta": b, "one_form": m, "metric": g, "inside": inside}
 
-    return SBTFields(cached_arrays("sbt_fields", (r_f, n_x, n_alpha, x, y), compute))
+    return SBTFields(cached_arrays("sbt_fields", (r_f, n_x, n_beta, x, b), compute))
+
+
+def sbt_map_grid(*, r_f: float = R_F, n_rh: int = 160, n_alpha: int = 160, alpha_min: float = 0.1) -> dict:
+    r"""SBT motility-map densities :math:`r_h\alpha\,c` (the form of Fig. 4) on a log grid, from :func:`sbt_fields`.
+
+    Returns
+    -------
+    dict
+        ``rh`` (n_rh,), ``alpha`` (n_alpha,), ``scaled`` (n_alpha, n_rh, 2) (NaN
+        where SBT rejects the helix: gap below 3 r_f), and ``gap`` (n_alpha, n_rh):
+        :func:`helix_gap` / r_f.
+    """
+    fields = sbt_fields(r_f=r_f)
+    rh = np.geomspace(RH_LO, RH_HI, n_rh)
+    al = np.geomspace(alpha_min, 1 - ALPHA_MARGIN, n_alpha)
+    aa, rr = np.meshgrid(al, rh, indexing="ij")
+    _, curl = fields.connection_and_curl(aa, rr)
+    gap = helix_gap(aa, rr) / r_f
+    scaled = (rr * aa)[..., None] * curl
+    scaled[gap < GAP_REJECT] = np.nan
+    return {"rh": rh, "alpha": al, "scaled": scaled, "gap": gap}
 
 
 def _loop_samples(params, n):
@@ -198,7 +237,16 @@ def loop_gap(params, *, n: int = 64):
 def _gap_inequality(c, r_f, n):
     """p -> (g, dg/dp): gap / (c r_f) - 1 >= 0 and r_h in [RH_LO, RH_HI] on every sample."""
 
+    memo = {}
+
     def fun(p):
+        key = np.asarray(p, float).tobytes()
+        if key not in memo:  # SLSQP asks for the value and the Jacobian separately
+            memo.clear()
+            memo[key] = _evaluate(p)
+        return memo[key]
+
+    def _evaluate(p):
         rh, al, b = _loop_samples(p, n)
         al_c, rh_c = np.clip(al, 1e-6, 1 - 1e-6), np.maximum(rh, 1e-6)
         cap = 10.0  # an infinite gap (less than a turn) is capped: smooth enough, and always feasible
@@ -286,7 +334,9 @@ def sbt_optima(*, c: float = GAP_C, r_f: float = R_F, n_random: int = 7, seed: i
         (m, 4) the same at the starts; ``<case>:gap`` (m,) least gap / r_f of
         each optimum; ``<case>:rft`` (4,) chapter 3's RFT optimum of the case
         under exact SBT after projection into the admissible set, and
-        ``<case>:rft_params`` that projected loop; ``gel`` (4,) the gel loop's
+        ``<case>:rft_params`` that projected loop; ``<case>:rft_raw`` (4,) the
+        unprojected RFT optimum under exact SBT (NaN where SBT refuses it) and
+        ``<case>:rft_gap`` its least gap / r_f; ``gel`` (4,) the gel loop's
         exact SBT measures; ``check`` (2,): net_displacement of the best
         dtheta-perimeter optimum (dY, dtheta) with the full lab-frame integration.
     """
@@ -325,10 +375,15 @@ def sbt_optima(*, c: float = GAP_C, r_f: float = R_F, n_random: int = 7, seed: i
                         ex.append(np.full(4, np.nan)), gaps.append(np.nan)
                     print(f"sbt_optima c={c:g} {case}: start {i + 1}/{len(starts)}", file=sys.stderr, flush=True)
                 proj = _project(rft[case], c, r_f, n, constraint, level, fields)
+                try:  # chapter 3's optimum itself, where SBT accepts it
+                    raw = exact_measures(rft[case], r_f=r_f, n=n, work=True)
+                except ValueError:
+                    raw = np.full(4, np.nan)
                 out.update({case + ":starts": starts, case + ":params": np.array(params),
                             case + ":surrogate": np.array(sur), case + ":exact": np.array(ex),
                             case + ":start_exact": np.array(sx), case + ":gap": np.array(gaps),
-                            case + ":rft_params": proj, case + ":rft": exact_measures(proj, r_f=r_f, n=n, work=True)})
+                            case + ":rft_params": proj, case + ":rft": exact_measures(proj, r_f=r_f, n=n, work=True),
+                            case + ":rft_raw": raw, case + ":rft_gap": np.float64(loop_gap(rft[case], n=4 * n) / r_f)})
         ex = out["dtheta-perimeter:exact"][:, 1]
         best = out["dtheta-perimeter:params"][int(np.nanargmax(np.abs(ex)))]
         with warnings.catch_warnings():
@@ -338,3 +393,31 @@ def sbt_optima(*, c: float = GAP_C, r_f: float = R_F, n_random: int = 7, seed: i
 
     parts = (c, r_f, n_random, seed, n, maxiter, gel, *(rft[k] for k in sorted(rft)))
     return cached_arrays("sbt_optima", parts, compute)
+
+
+def best_params(runs: dict, case: str) -> np.ndarray:
+    """Fourier parameters of the best start's optimum of ``case`` (largest exact magnitude) in :func:`sbt_optima`."""
+    key = 0 if case.startswith("dY") else 1
+    return runs[case + ":params"][int(np.nanargmax(np.abs(runs[case + ":exact"][:, key])))]
+
+
+def optima_summary(runs: dict, *, same: float = 0.01) -> dict[str, float]:
+    """Numbers of :func:`sbt_optima` for the text, per case: ``<case>:best`` (exact |target|),
+    ``:gain`` over the gel loop, ``:spread`` ((max - min) / max of the optima's magnitudes),
+    ``:n_same`` (within ``same`` of the best), ``:n_ok`` (successful starts), ``:min_gap`` (least gap / r_f
+    over the optima), ``:rft`` (the projected RFT optimum's |target| over the best), ``:rft_raw`` (the
+    unprojected one's, NaN where SBT refuses it) and ``:rft_gap`` (its least gap / r_f)."""
+    out = {}
+    for case in ("dY-perimeter", "dtheta-perimeter", "dY-work", "dtheta-work"):
+        key = 0 if case.startswith("dY") else 1
+        mag = np.abs(runs[case + ":exact"][:, key])
+        best = float(np.nanmax(mag))
+        out.update({case + ":best": best, case + ":gain": best / abs(runs["gel"][key]),
+                    case + ":spread": float((best - np.nanmin(mag)) / best),
+                    case + ":n_same": float(np.sum(mag >= (1 - same) * best)),
+                    case + ":n_ok": float(np.sum(np.isfinite(mag))),
+                    case + ":min_gap": float(np.nanmin(runs[case + ":gap"])),
+                    case + ":rft": abs(float(runs[case + ":rft"][key])) / best,
+                    case + ":rft_raw": abs(float(runs[case + ":rft_raw"][key])) / best,
+                    case + ":rft_gap": float(runs[case + ":rft_gap"])})
+    return out

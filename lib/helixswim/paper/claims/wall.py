@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...analysis.sbt_optimal import GAP_C, sbt_optima
 from ...analysis.symmetry_studies import nearwall_displacements, offaxis_trajectory
 from ...analysis.wall_studies import WALL_HEIGHTS, motion_summary, nearwall_sweep_sbt, offaxis_sbt, sbt_min_height
 from ...strokes import gel_loop, net_displacement
@@ -141,4 +142,87 @@ def wall_sbt_offaxis_negligible() -> Claim:
         value=ratio,
         unit="",
         extra={"rft": ratio_rft, "sbt": s, "rft_summary": r},
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# The best strokes slender-body theory allows (chapter 6, last section)
+# ---------------------------------------------------------------------------------------------
+
+#: an SBT optimum "beats the gel loop" when it gains more than this factor over the gel loop's exact SBT
+#: value, from the random Fourier starts alone (the gel start could never lose); a factor 2 rather than 1
+#: so that a gain inside the surrogate's error (below 1 %) or the c-sensitivity cannot pass for one
+SBT_GAIN_MIN = 2.0
+#: the RFT optimum "is still good" under SBT when, projected into the admissible set, it reaches this
+#: fraction of the SBT optimum (a stroke within 10 % of the best is good by any practical reading)
+STILL_GOOD = 0.9
+
+
+def _sbt_runs():
+    return GAP_C, sbt_optima(c=GAP_C)
+
+
+def _best(runs, case, key):
+    vals = np.abs(runs[case + ":exact"][:, key])
+    return vals, float(np.nanmax(vals))
+
+
+@claim("sbt-optimal-gain")
+def sbt_optimal_gain() -> Claim:
+    """Beyond the paper: inside SBT's admissible set, optimised loops still beat the gel loop (perimeter and work)."""
+    c, runs = _sbt_runs()
+    gel = runs["gel"]
+    gain, gain_random = {}, {}
+    for case, key in (("dY-perimeter", 0), ("dtheta-perimeter", 1), ("dY-work", 0), ("dtheta-work", 1)):
+        vals, best = _best(runs, case, key)
+        gain[case] = best / abs(gel[key])
+        gain_random[case] = float(np.nanmax(vals[1:])) / abs(gel[key])
+    ok = all(v > SBT_GAIN_MIN for v in gain_random.values())
+    return Claim(
+        id="sbt-optimal-gain",
+        source="sect. 4.2 (the maps' best loops; beyond the paper, with slender-body theory)",
+        paper="contours of the maps give the best loops (RFT; chapter 3's optima have touching coils)",
+        computed=("exact SBT gains over the gel loop of the best admissible loop (gap >= "
+                  f"{c:g} r_f): " + ", ".join(f"{k} x{v:.1f}" for k, v in gain.items())),
+        tolerance_reason=(f"the best optimum from the random Fourier starts alone beats the gel loop's SBT value "
+                          f"by more than x{SBT_GAIN_MIN:g} in each of the four cases (max |dY|, |dtheta| at the gel "
+                          "loop's perimeter and at its work); values from the exact SBT line integral, not the "
+                          "optimiser's surrogate"),
+        tolerance=SBT_GAIN_MIN,
+        status="holds" if ok else "differs",
+        expected_status="holds",
+        beyond_paper=True,
+        value={**{f"gain {k}": float(v) for k, v in gain.items()},
+               **{f"gain_random {k}": float(v) for k, v in gain_random.items()}},
+        evidence=("SLSQP on a spline surrogate of the SBT maps from the gel loop and seven random Fourier loops, "
+                  "each optimum re-evaluated exactly (helixswim.analysis.sbt_optimal.sbt_optima); local optima, so "
+                  "the gains are lower bounds"),
+    )
+
+
+@claim("sbt-rft-optimum-transfer")
+def sbt_rft_optimum_transfer() -> Claim:
+    """Beyond the paper: is chapter 3's RFT rotation optimum, made admissible, still good under SBT?"""
+    c, runs = _sbt_runs()
+    frac = {}
+    for case in ("dtheta-perimeter", "dtheta-work"):
+        _, best = _best(runs, case, 1)
+        frac[case] = abs(float(runs[case + ":rft"][1])) / best
+    ok = all(v >= STILL_GOOD for v in frac.values())
+    return Claim(
+        id="sbt-rft-optimum-transfer",
+        source="chapter 3's RFT optima against SBT's (beyond the paper)",
+        paper="(none: the paper does not optimise strokes)",
+        computed=("|dtheta| under SBT of the RFT rotation optimum projected to gap >= "
+                  f"{c:g} r_f, as a fraction of the SBT optimum: "
+                  + ", ".join(f"{k} {v:.3f}" for k, v in frac.items())),
+        tolerance_reason=(f"'still good' read as reaching at least {STILL_GOOD:.0%} of the SBT optimum's |dtheta| "
+                          "at the same perimeter or work, after projection (the nearest admissible loop in "
+                          "Fourier coefficients at the same size)"),
+        tolerance=STILL_GOOD,
+        status="holds" if ok else "differs",
+        expected_status="differs",
+        beyond_paper=True,
+        value=frac,
+        unit="",
     )

@@ -1,0 +1,99 @@
+"""SBT-optimal strokes inside the admissible set (helixswim.analysis.sbt_optimal; chapter 6, last section)."""
+
+import numpy as np
+import pytest
+
+from helixswim.analysis.sbt_optimal import (GAP_C, exact_measures, helix_gap, loop_gap, sbt_fields, sbt_optima)
+from helixswim.analysis.motility import connection_and_curl
+from helixswim.analysis.optimal import dissipation_metric
+from helixswim.models.sbt import SBT, helix_metrics
+from helixswim.paper.parameters import R_F
+
+CASES = ("dY-perimeter", "dtheta-perimeter", "dY-work", "dtheta-work")
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return sbt_optima(c=GAP_C)
+
+
+def test_helix_gap_is_the_exact_minimum_of_the_sampled_gap():
+    # the analytic minimum over arclength separation can only lie below SBT's sampled search (geometry_metrics),
+    # and the sampled search on max(64, 2N) points is within 3 % of it for these helices
+    a = np.array([0.3, 0.5, 0.8, 0.45, 0.7, 0.6])
+    r = np.array([0.1, 0.2, 0.05, 0.06, 0.04, 0.1])
+    exact, sampled = helix_gap(a, r), helix_metrics(a, r)[1]
+    assert np.all(exact <= sampled * (1 + 1e-12))
+    assert np.allclose(exact, sampled, rtol=0.03)
+    assert np.isinf(helix_gap(0.9, 0.3))  # less than half an osculating turn: no non-adjacent pairs
+
+
+def test_helix_gap_refuses_bad_input():
+    with pytest.raises(ValueError, match="alpha"):
+        helix_gap(1.2, 0.1)
+    with pytest.raises(ValueError, match="rh"):
+        helix_gap(0.5, -0.1)
+    with pytest.raises(ValueError, match="c must be"):
+        sbt_optima(c=2.0)
+
+
+def test_surrogate_matches_exact_sbt_inside_the_range():
+    # spline surrogate against the exact law away from the seam: connection to 1e-2 of its scale, metric to 1e-3
+    # (measured 1e-3 and 1e-4; the maps oscillate with the number of turns at small r_h)
+    f = sbt_fields()
+    a, r = np.array([0.85, 0.9, 0.7, 0.6]), np.array([0.077, 0.2, 0.4, 0.1])
+    m, _ = f.connection_and_curl(a, r)
+    m2, _ = connection_and_curl(a, r, drag=SBT())
+    assert np.abs(m - m2).max() <= 1e-2 * np.abs(m2).max()
+    g, g2 = f.metric(a, r), dissipation_metric(a, r, drag=SBT())
+    assert np.abs(g - g2).max() <= 1e-3 * np.abs(g2).max()
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_constraint_holds_at_every_optimum(runs, case):
+    # gap >= c r_f on 4n samples within 1 %: SLSQP meets inequalities to its tolerance at n samples, the final
+    # rescaling onto the size constraint moves the loop by ~1e-3, and the check samples 4x denser
+    gaps = runs[case + ":gap"]
+    ok = np.isfinite(gaps)
+    assert ok.sum() >= 6
+    assert np.all(gaps[ok] >= 0.99 * GAP_C)
+    for p in runs[case + ":params"][ok]:  # and SBT itself (checked law) accepts every sample
+        assert loop_gap(p, n=256) >= 3 * R_F
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_optimum_beats_every_start(runs, case):
+    # exact SBT values: the best optimum beats every start, and each optimum its own start up to the
+    # surrogate's error (5e-3 of the gel loop's value)
+    key = 0 if case.startswith("dY") else 1
+    opt, start = np.abs(runs[case + ":exact"][:, key]), np.abs(runs[case + ":start_exact"][:, key])
+    assert np.nanmax(opt) > start.max()
+    ok = np.isfinite(opt)
+    assert np.all(opt[ok] >= start[ok] - 5e-3 * abs(runs["gel"][key]))
+
+
+def test_sizes_are_held(runs):
+    gel = runs["gel"]
+    for case in CASES:
+        j = 2 if case.endswith("perimeter") else 3
+        ex = runs[case + ":exact"]
+        ok = np.isfinite(ex[:, 0])
+        # perimeter exactly (linear); L_G on the surrogate metric, which is within 1e-3 of SBT's
+        assert np.allclose(ex[ok, j], gel[j], rtol=1e-8 if j == 2 else 2e-3)
+
+
+def test_line_integral_matches_lab_frame_integration(runs):
+    # the exact line integral (trapezoid, 64 samples of a 3-harmonic loop: spectrally accurate) against
+    # net_displacement (adaptive, rtol 1e-8): agreement to 1e-5 relative, the size of their combined errors
+    # with a margin
+    ex = runs["dtheta-perimeter:exact"]
+    best = int(np.nanargmax(np.abs(ex[:, 1])))
+    assert runs["check"] == pytest.approx(ex[best, :2], rel=1e-5, abs=1e-5 * abs(ex[best, 1]))
+
+
+def test_exact_measures_refuses_a_touching_loop():
+    # chapter 3's loops through touching coils are outside SBT: the checked law refuses them
+    from helixswim.analysis.optimal import ellipse_params
+    p = ellipse_params(0.05, 0.01, 0.2, 0.05)
+    with pytest.raises(ValueError):
+        exact_measures(p)
