@@ -23,7 +23,7 @@ SBT_LOOP_STYLES = {
 }
 
 
-def plot_sbt_optima(axes, grid: dict, loops: dict, *, c: float, quantile: float = 0.99):
+def plot_sbt_optima(axes, grid: dict, loops: dict, *, c: float, quantile: float = 0.99, legend: bool = True):
     r"""Translation (left) and rotation (right) SBT maps with loops, the region gap < c r_f shaded.
 
     Parameters
@@ -38,6 +38,8 @@ def plot_sbt_optima(axes, grid: dict, loops: dict, *, c: float, quantile: float 
         The imposed least gap in units of r_f.
     quantile : float
         Colour limits at this quantile of the absolute density.
+    legend : bool
+        One legend for both panels, above them.
     """
     rh, al = grid["rh"], grid["alpha"]
     for comp, ax in enumerate(axes):
@@ -51,7 +53,11 @@ def plot_sbt_optima(axes, grid: dict, loops: dict, *, c: float, quantile: float 
         ax.set(xscale="log", yscale="log", xlim=(rh[0], rh[-1]), ylim=(al[0], al[-1]))
         ax.grid(False)
         log_ticks(ax, [0.03, 0.1, 0.3, 1], "x")
-        log_ticks(ax, [0.1, 0.3, 1], "y")
+        log_ticks(ax, [t for t in (0.03, 0.1, 0.3, 1) if al[0] <= t <= al[-1]], "y")
         label_axes(ax, "rh", "alpha" if comp == 0 else None)
         add_colorbar(ax, mesh, MAP_LABELS[comp])
+    if legend:
+        handles, labels = axes[0].get_legend_handles_labels()
+        axes[0].figure.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2,
+                              fontsize="x-small", frameon=False)
     return axes
