@@ -17,8 +17,20 @@ so that, by Green's theorem, a loop traversed *counter-clockwise* in the
 and :math:`\Delta\theta = \iint c_\theta\,dr_h\,d\alpha` (Eqs. ``deltaYA``,
 ``deltaTA``), with :math:`\theta` the right-handed rotation about :math:`\hat y`.
 
-Method: complex-step differentiation
-------------------------------------
+Method for RFT: closed-form derivatives and one real solve
+----------------------------------------------------------
+For exactly :class:`~helixswim.drag.RFT` on the helix (the solver's fast path),
+:func:`connection_and_curl` uses the closed-form resistance and deformation
+matrices and their partial derivatives (:mod:`helixswim.closed_form`), and
+:math:`\partial\mathbf M = -\mathsf R^{-1}(\partial\mathsf R\,\mathbf M + \partial\mathsf D)`
+on the (U_y, Omega_y) block about the centroid, with one factorisation per
+configuration shared by the connection and both derivatives: real arithmetic,
+no complex step (timed by ``python -m helixswim bench --case maps``). ``tests/test_motility.py``
+compares it with the complex-step path (1e-9 of the curl's terms) and with
+central differences of the connection (1e-6).
+
+Method for other laws: complex-step differentiation
+---------------------------------------------------
 The whole pipeline (sampling the helix, the drag law, the 6x6 solve) is an
 analytic function of the configuration. Evaluated at
 :math:`(r_h + i h, \alpha)` it gives
@@ -74,7 +86,8 @@ from ..geometry import Helix
 from ..paper import parameters as P
 from ..quadrature import gauss_legendre, nodes_for_wavenumber
 from ..solver import admissible as solver_admissible
-from ..solver import connection, solve_shape, velocities
+from .. import closed_form
+from ..solver import _check_extent, _fast_path, _needed_nodes, solve_admissible, solve_shape, velocities
 from ..strokes import Loop
 from ..tools.cache import CORE, cached_arrays
 from ..tools.parallel import map_array_chunks
@@ -107,8 +120,8 @@ def _validate(alpha, rh):
     return check_helix_range(alpha, rh)
 
 
-def connection_and_curl(alpha, rh, *, drag=None):
-    r"""The connection and its curl (both motility maps) from two complex-step solves.
+def connection_and_curl(alpha, rh, *, drag=None, method="auto"):
+    r"""The connection and its curl (both motility maps): closed form for RFT, complex step otherwise.
 
     Parameters
     ----------
@@ -117,7 +130,14 @@ def connection_and_curl(alpha, rh, *, drag=None):
     rh : array_like
         In (0, inf).
     drag : DragLaw, optional
-        Defaults to ``RFT()``; must accept complex samples (see module notes).
+        Defaults to ``RFT()``; must accept complex samples (see module notes)
+        unless the closed form covers it.
+    method : {"auto", "closed_form", "complex_step"}
+        ``"auto"`` (default) uses :func:`helixswim.closed_form.connection_and_curl`
+        (closed-form R, D and their derivatives, one real 2 x 2 factorisation per
+        configuration) for exactly ``RFT`` on the helix, and the complex step through
+        the solver otherwise; ``"complex_step"`` always uses the general path (the
+        cross-check); ``"closed_form"`` requires the fast path.
 
     Returns
     -------
@@ -134,6 +154,17 @@ def connection_and_curl(alpha, rh, *, drag=None):
     """
     a, r = _validate(alpha, rh)
     drag = resolve_drag(drag)
+    if method not in ("auto", "closed_form", "complex_step"):
+        raise ValueError(f"method must be 'auto', 'closed_form' or 'complex_step'; got {method!r}")
+    shape = Helix(a, r)
+    fast = method != "complex_step" and _fast_path(shape, drag)
+    if method == "closed_form" and not fast:
+        raise ValueError(f"method='closed_form' needs exactly RFT (no subclasses); got {drag!r}")
+    if fast:
+        _needed_nodes(shape, drag)  # the supported range (k <= K_MAX) of connection, on every path
+        conn, curl, cy = closed_form.connection_and_curl(a, r, drag.ratio)
+        _check_extent(cy[..., None])  # and its extent (r_h <= R_MAX)
+        return conn, curl
     h_r = STEP * r
     # both perturbed batches in one solve: the solver buckets by node count.
     # (Contracting each batch with its one needed rate was measured slower:
@@ -242,8 +273,9 @@ def motility_map(alpha, rh, *, drag=None):
         \Delta\theta = \iint_V c_\theta\,dr_h\,d\alpha
 
     for a loop bounding V counter-clockwise in the :math:`(r_h,\alpha)` plane.
-    Computed by complex-step differentiation through the solver; accurate to
-    about 1e-10 relative to the map's local scale (see the module notes).
+    Computed from closed-form derivatives for exactly RFT, and by complex-step
+    differentiation through the solver for other laws; accurate to about 1e-10
+    relative to the map's local scale (see the module notes).
 
     References
     ----------
@@ -299,24 +331,48 @@ def area_integral(loop, *, drag=None, rtol: float = 1e-10, n_max: int = 2048):
     The t-integral is periodic (trapezoidal rule, spectrally convergent) and the
     lambda-integral smooth (Gauss--Legendre); each is doubled until doubling
     it changes the result by less than ``rtol`` (the estimate returned is the
-    one both doublings confirmed).
+    one both doublings confirmed). The apex c is the centroid of the first 64
+    samples for every refinement, so a doubled t-rule reuses the curl at the
+    samples it shares with the coarser one, and no estimate is computed twice.
     """
 
     if not isinstance(loop, Loop):
         raise ValueError(f"loop must be a helixswim Loop; got {type(loop).__name__}")
 
-    def estimate(n, n_lam):
+    # one apex for every refinement (the centroid of the first samples; any point of the
+    # convex domain would do), so that the loop samples of 2n times contain those of n
+    # exactly (t = T j / n is bit-for-bit T 2j / 2n) and their curl values are reused
+    _, rh0, al0, _, _ = loop.sample(64)
+    cr, ca = rh0.mean(), al0.mean()
+    curls, results = {}, {}
+
+    def curl_at(n, n_lam, lam):
+        """Curl at the cone points (n_lam, n, 2), from the n/2 samples' values where they exist."""
         _, rh, al, rd, ad = loop.sample(n)
-        cr, ca = rh.mean(), al.mean()
-        jac = (rh - cr) * ad - (al - ca) * rd  # (p - c) x p'
+        half = curls.get((n // 2, n_lam)) if n % 2 == 0 else None
+        cols = slice(1, None, 2) if half is not None else slice(None)
+        pts_r = cr + lam[:, None] * (rh[cols] - cr)[None, :]
+        pts_a = ca + lam[:, None] * (al[cols] - ca)[None, :]
+        _, new = connection_and_curl(pts_a, pts_r, drag=drag)
+        if half is None:
+            curl = new
+        else:
+            curl = np.empty((n_lam, n, 2))
+            curl[:, 0::2], curl[:, 1::2] = half, new
+        curls[n, n_lam] = curl
+        return curl, rh, al, rd, ad
+
+    def estimate(n, n_lam):
+        if (n, n_lam) in results:  # the refinement re-asks for the estimate it just made
+            return results[n, n_lam]
         x, w = gauss_legendre(n_lam)
         lam, wl = 0.5 * (x + 1.0), 0.5 * w
-        pts_r = cr + lam[:, None] * (rh - cr)[None, :]
-        pts_a = ca + lam[:, None] * (al - ca)[None, :]
-        _, curl = connection_and_curl(pts_a, pts_r, drag=drag)
+        curl, rh, al, rd, ad = curl_at(n, n_lam, lam)
+        jac = (rh - cr) * ad - (al - ca) * rd  # (p - c) x p'
         weight = (wl * lam)[:, None] * jac[None, :] * (loop.period / n)
         vals = np.einsum("ij,ijc->c", weight, curl)
         scale = np.einsum("ij,ijc->c", np.abs(weight), np.abs(curl)).max()
+        results[n, n_lam] = vals, scale
         return vals, scale
 
     # refine the loop samples and the radial nodes independently (the radial
@@ -398,15 +454,17 @@ def _connection_masked_chunked(alpha, rh, drag, executor=None):
 
 
 def _connection_masked(alpha, rh, drag):
-    """Connection where the law accepts the configuration, NaN elsewhere; with ``(ok, near_edge)``."""
+    """Connection where the law accepts the configuration, NaN elsewhere; with ``(ok, near_edge)``.
+
+    One pass (:func:`helixswim.solver.solve_admissible`): a law that can (SBT) decides
+    admissibility from the operator it builds for the solve, so nothing is built twice.
+    """
     alpha, rh = np.broadcast_arrays(np.asarray(alpha, float), np.asarray(rh, float))
-    out = np.full(alpha.shape + (2, 2), np.nan)
-    ok, marginal = admissible(alpha, rh, drag=drag)
-    if np.any(ok):
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RangeWarning)  # reported through ``near_edge``
-            out[ok] = connection(alpha[ok], rh[ok], drag=drag.unchecked())  # checked just above
-    return out, ok, marginal
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RangeWarning)  # reported through ``near_edge``
+        sol, ok, marginal = solve_admissible(Helix(alpha, rh), drag=drag)
+    out = sol.mobility[..., [1, 4], :]
+    return np.where(ok[..., None, None], out, np.nan), ok, marginal
 
 
 def circulation_map(drag=None, *, rh_edges=None, alpha_edges=None, n_gauss: int = 3, executor=None):

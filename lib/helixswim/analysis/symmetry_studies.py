@@ -27,12 +27,14 @@ The paper allows either (sect. 5.1).
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from .._checks import as_float_array, check_positive
 from ..drag import resolve_drag
 from ..geometry import Helix
-from ..labframe import net_motion, rotation_from_angles, swim
+from ..labframe import integrate_pose, net_motion, rotation_from_angles, swim
 from ..models.conical import ConicalHelix
 from ..models.gravity import gravity_external, gravity_scale
 from ..models.gravity import archimedes_number, filament_volume
@@ -41,18 +43,32 @@ from ..solver import solve_shape
 from ..paper import parameters as P
 from ..strokes import Loop, gel_loop, net_displacement
 from ..tools import cache
+from ..tools.parallel import map_pieces
 
 __all__ = ["nearwall_displacements", "offaxis_trajectory", "sediment_and_swim", "conical_net_motion",
            "NEARWALL_GAP", "nearwall_min_height", "nearwall_eps_coefficients", "offaxis_first_period",
-           "archimedes_sensitivity"]
+           "archimedes_sensitivity", "NEARWALL_SWEEP_HEIGHTS", "CONICAL_PHIS", "nearwall_sweep_summary",
+           "nearwall_pole", "screw_motion_check", "nearwall_omega_y"]
+
+#: initial heights h_c of the near-wall sweep of Fig. 6 (sect. 5.1.1), shared by chapter 4 and its claims;
+#: the two lowest lie below :func:`nearwall_min_height` and are shown apart
+NEARWALL_SWEEP_HEIGHTS = np.array([0.16, 0.2, 0.3, 0.45, 0.7, 1.2, 2.0])
+#: phases of the conical-helix sweep of Fig. 9 (sect. 5.3), shared by chapter 4 and its claims
+CONICAL_PHIS = np.linspace(0.0, 2 * np.pi, 13)[:-1]
 
 #: least distance from the wall, in filament radii, at which the near-wall law is used for a claim:
 #: zeta_y's pole sits at e r_f / 2 = 1.36 r_f and the law needs r_f << h (module nearwall)
 NEARWALL_GAP = 3.0
 
 
+def _nearwall_one(h, *, phi, r_f, rtol, check):
+    """One height of :func:`nearwall_displacements` (module level, so that executors can pickle it)."""
+    res = net_motion(gel_loop(phi), drag=wall_drag(r_f), R0=(0.0, h, 0.0), rtol=rtol, check=check)
+    return res["dR"][1], res["rotvec"][1], res["error"]
+
+
 def nearwall_displacements(heights, *, phi: float = P.GEL_PHASE, r_f: float = P.R_F, rtol: float = 1e-8,
-                           check: bool = False):
+                           check: bool = False, executor=None):
     r"""Net :math:`\Delta Y` and :math:`\Delta\theta` over one period against the initial height (Fig. ``nearwall_disp``).
 
     The helix starts at :math:`\Omega=\Phi=\theta=0` (symmetry axis along the
@@ -66,18 +82,20 @@ def nearwall_displacements(heights, *, phi: float = P.GEL_PHASE, r_f: float = P.
         ``h`` (initial heights), ``dY`` (lab translation along y_l), ``dtheta``
         (rotation about y_l), ``err`` (change when rtol is divided by 100, if
         ``check``; else NaN).
+
+    Other Parameters
+    ----------------
+    executor : concurrent.futures.Executor, optional
+        Runs the heights as independent tasks (default: serially); the result
+        does not depend on it, bit for bit, and neither does the cache key.
     """
 
     heights = np.asarray(as_float_array(heights, "heights"), dtype=float).ravel()
 
     def compute():
-        out = {k: np.empty(heights.size) for k in ("dY", "dtheta", "err")}
-        loop = gel_loop(phi)
-        for i, h in enumerate(heights):
-            res = net_motion(loop, drag=wall_drag(r_f), R0=(0.0, h, 0.0), rtol=rtol, check=check)
-            out["dY"][i], out["dtheta"][i], out["err"][i] = res["dR"][1], res["rotvec"][1], res["error"]
-        out["h"] = heights
-        return out
+        one = partial(_nearwall_one, phi=phi, r_f=r_f, rtol=rtol, check=check)
+        rows = np.array(map_pieces(one, heights.tolist(), executor=executor), dtype=float).reshape(-1, 3)
+        return {"dY": rows[:, 0], "dtheta": rows[:, 1], "err": rows[:, 2], "h": heights}
 
     return cache.cached_arrays("nearwall_displacements", (heights, phi, r_f, rtol, check), compute)
 
@@ -138,7 +156,17 @@ def sediment_and_swim(*, Ar: float = P.QUOTED_ARCHIMEDES, phi: float = P.GEL_PHA
                                compute)
 
 
-def conical_net_motion(phis, *, xi: float = P.CONE_XI, rtol: float = 1e-8, check: bool = False):
+def _conical_one(ph, *, xi, rtol, check):
+    """One phase of :func:`conical_net_motion` (module level, so that executors can pickle it)."""
+    res = net_motion(gel_loop(ph), shape=partial(_cone, xi=xi), rtol=rtol, check=check)
+    return np.concatenate([res["dR"], res["rotvec"], [res["error"]]])
+
+
+def _cone(a, r, *, xi):
+    return ConicalHelix(a, r, xi=xi)
+
+
+def conical_net_motion(phis, *, xi: float = P.CONE_XI, rtol: float = 1e-8, check: bool = False, executor=None):
     r"""Net lab-frame motion over one period of a conical helix against the phase phi (Fig. ``deformedmotion``).
 
     The helix starts at the identity pose (lab axes = initial body axes) and
@@ -151,16 +179,20 @@ def conical_net_motion(phis, *, xi: float = P.CONE_XI, rtol: float = 1e-8, check
         vector in lab axes (its x, y, z components are, to first order, the
         changes of Omega, theta and Phi); ``err``: change when rtol is divided
         by 100 (if ``check``, else NaN).
+
+    Other Parameters
+    ----------------
+    executor : concurrent.futures.Executor, optional
+        Runs the phases as independent tasks (default: serially); the result
+        does not depend on it, bit for bit, and neither does the cache key.
     """
 
     phis = np.asarray(as_float_array(phis, "phis"), dtype=float).ravel()
 
     def compute():
-        dR, rv, err = np.empty((phis.size, 3)), np.empty((phis.size, 3)), np.empty(phis.size)
-        for i, ph in enumerate(phis):
-            res = net_motion(gel_loop(ph), shape=lambda a, r: ConicalHelix(a, r, xi=xi), rtol=rtol, check=check)
-            dR[i], rv[i], err[i] = res["dR"], res["rotvec"], res["error"]
-        return {"phi": phis, "dR": dR, "rotvec": rv, "err": err}
+        one = partial(_conical_one, xi=xi, rtol=rtol, check=check)
+        rows = np.array(map_pieces(one, phis.tolist(), executor=executor), dtype=float).reshape(-1, 7)
+        return {"phi": phis, "dR": rows[:, :3], "rotvec": rows[:, 3:6], "err": rows[:, 6]}
 
     return cache.cached_arrays("conical_net_motion", (phis, xi, rtol, check), compute)
 
@@ -180,6 +212,91 @@ def nearwall_min_height(*, r_f: float = P.R_F, gap: float = NEARWALL_GAP, rh_max
     gap = float(check_positive(gap, "gap"))
     top = P.GEL_STROKE["rh_bar"] + P.GEL_STROKE["d_rh"] if rh_max is None else float(check_positive(rh_max, "rh_max"))
     return gap * r_f + top
+
+
+def screw_motion_check(U=(0.3, -0.2, 0.5), W=(0.4, 1.1, -0.7), t_end: float = 20.0):
+    r"""The lab-frame integrator against the exact constant screw motion :math:`\mathsf Q(t) = e^{t[\boldsymbol\Omega]_\times}`.
+
+    Returns
+    -------
+    (float, float)
+        Largest entry of :math:`|\mathsf Q(t_{end}) - e^{t_{end}[\boldsymbol\Omega]_\times}|`, and the drift
+        of the quaternion norm (rtol 1e-10, atol 1e-13).
+    """
+    from scipy.linalg import expm  # lazy: only this check needs it
+
+    U, W = np.asarray(U, dtype=float), np.asarray(W, dtype=float)
+    tr = integrate_pose(lambda t, R, Q: (U, W), (0.0, float(t_end)), rtol=1e-10, atol=1e-13)
+    K = np.array([[0, -W[2], W[1]], [W[2], 0, -W[0]], [-W[1], W[0], 0]])
+    return float(np.abs(tr.Q[-1] - expm(t_end * K)).max()), float(tr.drift)
+
+
+def nearwall_omega_y(eps, *, rp: float, k: float, rpd: float, kd: float, hc: float, r_f: float = P.R_F):
+    r"""Near-wall solver's :math:`\omega^y` of the symmetric helix :math:`r_h=\epsilon r'`, at each eps (sect. 5.1.1).
+
+    The rates are :math:`\dot r_h = \epsilon\dot r'` and the :math:`\dot\alpha` that keeps
+    :math:`k` at the rate ``kd`` under inextensibility, Eq. (3) of the paper.
+    """
+    out = []
+    for e in np.atleast_1d(np.asarray(eps, dtype=float)):
+        rh = e * rp
+        a = np.sqrt(1 - (rh * k) ** 2)
+        rates = [e * rpd, -(rh * k**2 * e * rpd + rh**2 * k * kd) / a]
+        sol = solve_shape(Helix(a, rh), drag=NearWallRFT(hc, r_f=r_f), rates=rates)
+        out.append(float(sol.mobility[4, 0]))
+    return np.array(out)
+
+
+def nearwall_pole() -> float:
+    r"""Gap at which the wall-normal coefficient :math:`\zeta_y = 4\pi\mu/(\Lambda - 1)` has its pole, in r_f.
+
+    :math:`\Lambda = \log(2h/r_f) = 1` at :math:`h = e\,r_f/2` (Eqs. (38)-(40) of the paper).
+    """
+    return float(np.e / 2)
+
+
+def nearwall_sweep_summary(sweep: dict, *, r_f: float = P.R_F, gap: float = NEARWALL_GAP, free=None) -> dict:
+    r"""The numbers chapter 4 quotes about the near-wall sweep, split at the law's least valid height.
+
+    Parameters
+    ----------
+    sweep : dict
+        From :func:`nearwall_displacements` (``h``, ``dY``, ``dtheta``), for the gel stroke.
+    r_f, gap : float
+        Filament radius, and the least distance from the wall in r_f at which the law is used
+        (:func:`nearwall_min_height`).
+    free : (float, float), optional
+        Free-space :math:`(\Delta Y, \Delta\theta)`; adds ``free_excess`` (percent by which
+        :math:`|\Delta Y|` at the largest height exceeds it).
+
+    Returns
+    -------
+    dict
+        ``h_min`` (:func:`nearwall_min_height`), ``gap``, ``pole`` (:func:`nearwall_pole`),
+        ``rh_max`` (largest helix radius of the gel stroke), ``h_valid_low`` (lowest valid
+        height), ``h_high`` (largest height), ``dtheta_high``, ``dtheta_valid_low`` (|dtheta|
+        there), ``h_invalid`` (the invalid heights, as text), ``dY_max`` and ``h_dY_max``
+        (largest |dY| over the whole sweep and where), and ``free_excess`` if ``free`` is given.
+
+    Raises
+    ------
+    ValueError
+        If no height of the sweep is valid, or ``r_f`` or ``gap`` is not positive.
+    """
+    h_min = nearwall_min_height(r_f=r_f, gap=gap)
+    h, dY, dth = (np.asarray(sweep[k], dtype=float) for k in ("h", "dY", "dtheta"))
+    valid = h >= h_min
+    if not valid.any():
+        raise ValueError(f"every height of the sweep (max {h.max():g}) lies below the valid h_min = {h_min:g}")
+    lo, hi, imax = int(np.argmin(np.where(valid, h, np.inf))), int(np.argmax(h)), int(np.argmax(np.abs(dY)))
+    out = {"h_min": h_min, "gap": float(gap), "pole": nearwall_pole(),
+           "rh_max": float(P.GEL_STROKE["rh_bar"] + P.GEL_STROKE["d_rh"]),
+           "h_valid_low": float(h[lo]), "h_high": float(h[hi]), "dtheta_high": float(abs(dth[hi])),
+           "dtheta_valid_low": float(abs(dth[lo])), "h_invalid": " and ".join(f"{x:g}" for x in np.sort(h[~valid])),
+           "dY_max": float(abs(dY[imax])), "h_dY_max": float(h[imax])}
+    if free is not None:
+        out["free_excess"] = float(100 * (abs(dY[hi]) / abs(float(free[0])) - 1))
+    return out
 
 
 def nearwall_eps_coefficients(k, *, rp: float = 1.0, rp_dot: float = 0.7, k_dot: float = -1.3, h_c: float = 0.3,

@@ -140,7 +140,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .._checks import as_float_array
+from .._checks import InputTypeError, as_float_array
 from ..drag import DragLaw, RangeWarning
 from ..geometry import Helix, ShapeSamples
 from ..paper.parameters import R_F
@@ -150,6 +150,11 @@ __all__ = ["SBT", "SBTRangeWarning", "check_arclength", "geometry_metrics", "hel
 
 #: largest filament radius (in units of the half-length) the model accepts
 R_F_MAX = 0.1
+#: smallest one: far below any real filament, kept for the RFT-like limit L = ln(4/r_f^2) -> infinity
+#: (chapter 5 goes to r_f = 1e-14); the bound keeps r_f^2 a normal float, so that L stays finite
+R_F_MIN = 1e-100
+#: largest explicit n_modes / n_inner (beyond it the Galerkin matrices alone exceed the memory)
+N_SIZE_MAX = 4096
 #: range limits: r_f * curvature (reject, warn) and closest non-adjacent gap in units of r_f
 #: (reject, warn). The gap limit is a heuristic with measured margins (module docstring):
 #: positivity of the KRJ operator is lost at 2.7-2.8 r_f on the r_h = 0.1 helices and only
@@ -550,17 +555,21 @@ class SBT(DragLaw):
     def __init__(self, r_f: float = R_F, *, mu: float = 1.0, n_modes=None, n_inner=None,
                  regularise: bool = True, check: bool = True, rotlet: bool = False):
         r_f = float(as_float_array(r_f, "r_f"))
-        if not 0.0 < r_f <= R_F_MAX:
+        if not R_F_MIN <= r_f <= R_F_MAX:
             raise ValueError(
-                f"r_f must lie in (0, {R_F_MAX}] (filament radius over half-length; slender-body "
+                f"r_f must lie in [{R_F_MIN:g}, {R_F_MAX}] (filament radius over half-length; slender-body "
                 f"theory needs an aspect ratio of at least 1/{R_F_MAX:g}); got {r_f!r}"
             )
         mu = float(as_float_array(mu, "mu"))
         if mu <= 0:
             raise ValueError(f"mu must be > 0; got {mu!r}")
         for name, v in (("n_modes", n_modes), ("n_inner", n_inner)):
-            if v is not None and (int(v) != v or v < 4):
-                raise ValueError(f"{name} must be an integer >= 4 or None; got {v!r}")
+            if v is None:
+                continue
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer, float, np.floating)):
+                raise InputTypeError(f"{name} must be an integer or None; got {type(v).__name__} {v!r}")
+            if not (np.isfinite(v) and float(v).is_integer() and 4 <= v <= N_SIZE_MAX):
+                raise ValueError(f"{name} must be an integer in [4, {N_SIZE_MAX}] or None; got {v!r}")
         self.r_f, self.mu = r_f, mu
         self.n_modes = None if n_modes is None else int(n_modes)
         self.n_inner = None if n_inner is None else int(n_inner)
@@ -629,6 +638,21 @@ class SBT(DragLaw):
         """A copy with ``check=False``: for configurations already found :meth:`admissible`."""
         law = copy.copy(self)
         law.check = False
+        return law
+
+    #: set on the copies made by :meth:`masked` only (a class attribute, so not part of cache keys)
+    _mask = False
+
+    def masked(self):
+        """A copy that marks what it rejects instead of raising: NaN force densities there.
+
+        Its force density decides :meth:`admissible` (curvature, gap, well-posed
+        operator) from the Galerkin matrix it builds for the solve, so a map
+        (:func:`helixswim.solver.solve_admissible`) builds each operator once
+        instead of once for the check and again for the solve.
+        """
+        law = self.unchecked()
+        law._mask = True
         return law
 
     def near_edge(self, samples):
@@ -773,9 +797,8 @@ class SBT(DragLaw):
         return out.reshape(batch + u.shape[-3:])
 
     def _solve(self, samples, u):
-        n_nodes = samples.s.size
-        n_modes, n_inner = self._sizes(n_nodes)
-        lay = _layout(n_nodes, n_modes, n_inner)
+        if self._mask:
+            return self._solve_masked(samples, u)
         g = self.galerkin_matrix(samples)
         if self.check and not np.all(self.well_posed(samples, g)):
             raise ValueError(
@@ -784,6 +807,28 @@ class SBT(DragLaw):
                 f"{self.spectral_floor():.3g}): coils too close or curvature too high for r_f = "
                 f"{self.r_f:g}; outside the range of slender-body theory"
             )
+        return self._apply_inverse(samples.s.size, g, u)
+
+    def _solve_masked(self, samples, u):
+        """:meth:`_solve` where :meth:`admissible` holds, NaN elsewhere; each operator built and checked once."""
+        batch = samples.r.shape[:-2]
+        uu = np.broadcast_to(u, batch + u.shape[-3:])
+        out = np.full(uu.shape, np.nan, dtype=np.result_type(samples.r, samples.t, uu, float))
+        kappa, d_min = geometry_metrics(samples)
+        ok = (self.r_f * kappa < CURV_REJECT) & (d_min >= GAP_REJECT * self.r_f)  # as in admissible
+        if np.any(ok):
+            sub = _take_samples(samples, ok)
+            g = self.galerkin_matrix(sub)
+            posed = self.well_posed(sub, g)  # the same matrix the solve uses
+            ok[ok] = posed
+            if np.any(posed):
+                out[ok] = self._apply_inverse(samples.s.size, g[posed], uu[ok])
+        return out
+
+    def _apply_inverse(self, n_nodes, g, u):
+        """Force density B + (M, 3, N) from the Galerkin matrices g and velocity fields u (one LU each)."""
+        n_modes, n_inner = self._sizes(n_nodes)
+        lay = _layout(n_nodes, n_modes, n_inner)
         # right-hand sides b_{a,m} = 8 pi mu int P_m u_a ds, all M fields at once
         pw = lay["p_out"] * lay["w"][:, None]  # (N, n)
         b = np.moveaxis(u @ pw, -3, -1)  # B + (3, n, M)
