@@ -60,7 +60,7 @@ from ..paper.parameters import GEL_STROKE as _G
 from ..paper.parameters import R_F
 from ..strokes import net_displacement
 from ..tools.cache import cached_arrays
-from .motility import connection
+from ..solver import connection
 from .optimal import (ALPHA_MARGIN, _basis, _restore, _split, dissipation_metric, ellipse_params, fourier_loop,
                       gel_comparison, optimise_stroke, random_starts, stroke_measures)
 
@@ -166,6 +166,11 @@ class SBTFields:
         g[..., 0, 0] = self._g[0, 0].ev(x, b) / r**2
         g[..., 1, 1] = self._g[1, 1].ev(x, b) / sb**2
         g[..., 0, 1] = g[..., 1, 0] = -self._g[0, 1].ev(x, b) / (r * sb)
+        # G is positive semi-definite (a Schur complement); the spline is not, where it extrapolates (trial
+        # points outside the grid, the seam): clamp its eigenvalues at zero there, a no-op inside the range
+        lam, vec = np.linalg.eigh(g)
+        if np.any(lam < 0):
+            g = np.einsum("...ik,...k,...jk->...ij", vec, np.maximum(lam, 0.0), vec)
         return g
 
 
