@@ -187,7 +187,8 @@ def sbt_optimal_gain() -> Claim:
         tolerance_reason=(f"the best optimum from the random Fourier starts alone beats the gel loop's SBT value "
                           f"by more than x{SBT_GAIN_MIN:g} in each of the four cases (max |dY|, |dtheta| at the gel "
                           "loop's perimeter and at its work); values from the exact SBT line integral, not the "
-                          "optimiser's surrogate"),
+                          "optimiser's surrogate. Caveat: the threshold was written after an exploratory run had "
+                          "printed preliminary gains, so it is not a blind one"),
         tolerance=SBT_GAIN_MIN,
         status="holds" if ok else "differs",
         expected_status="holds",
@@ -218,7 +219,8 @@ def sbt_rft_optimum_transfer() -> Claim:
                   + ", ".join(f"{k} {v:.3f}" for k, v in frac.items())),
         tolerance_reason=(f"'still good' read as reaching at least {STILL_GOOD:.0%} of the SBT optimum's |dtheta| "
                           "at the same perimeter or work, after projection (the nearest admissible loop in "
-                          "Fourier coefficients at the same size)"),
+                          "Fourier coefficients at the same size). Caveat: the 90% reading was written after an "
+                          "exploratory run had printed preliminary numbers, so it is not a blind threshold"),
         tolerance=STILL_GOOD,
         status="holds" if ok else "differs",
         expected_status="differs",
