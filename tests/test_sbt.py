@@ -478,6 +478,8 @@ def test_masked_law_is_not_a_new_cache_key():
     (dict(n_modes=7.5), r"n_modes must be an integer"),
     (dict(n_modes="8"), r"n_modes must be an integer or None; got str"),
     (dict(n_inner=True), r"n_inner must be an integer or None; got bool"),
+    (dict(r_f=[0.01, 0.02]), r"r_f must be a single real number"),
+    (dict(mu=[1.0, 2.0]), r"mu must be a single real number"),
 ])
 def test_parameters_outside_their_range_are_refused_by_name(kwargs, match):
     with pytest.raises(ValueError, match=match):

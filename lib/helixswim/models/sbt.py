@@ -140,7 +140,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .._checks import InputTypeError, as_float_array
+from .._checks import InputTypeError, as_float_scalar
 from ..drag import DragLaw, RangeWarning
 from ..geometry import Helix, ShapeSamples
 from ..paper.parameters import R_F
@@ -554,13 +554,13 @@ class SBT(DragLaw):
 
     def __init__(self, r_f: float = R_F, *, mu: float = 1.0, n_modes=None, n_inner=None,
                  regularise: bool = True, check: bool = True, rotlet: bool = False):
-        r_f = float(as_float_array(r_f, "r_f"))
+        r_f = as_float_scalar(r_f, "r_f")
         if not R_F_MIN <= r_f <= R_F_MAX:
             raise ValueError(
                 f"r_f must lie in [{R_F_MIN:g}, {R_F_MAX}] (filament radius over half-length; slender-body "
                 f"theory needs an aspect ratio of at least 1/{R_F_MAX:g}); got {r_f!r}"
             )
-        mu = float(as_float_array(mu, "mu"))
+        mu = as_float_scalar(mu, "mu")
         if mu <= 0:
             raise ValueError(f"mu must be > 0; got {mu!r}")
         for name, v in (("n_modes", n_modes), ("n_inner", n_inner)):
