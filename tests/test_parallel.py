@@ -6,13 +6,16 @@ the engine the README's "Scaling out" section points at.
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
 
 import helixswim as hs
-from helixswim.analysis import motility, phase
+from helixswim.analysis import motility, optimal, phase
 from helixswim.tools import parallel
 
 RH_EDGES = np.geomspace(0.3, 1.0, 5)
@@ -46,22 +49,48 @@ def test_threads_give_the_serial_map_bit_for_bit(no_cache):
         np.testing.assert_array_equal(threaded[key], serial[key])
 
 
+MULTISTART = dict(target="dtheta", n_random=1, n=24, maxiter=3)
+
+
+def _multistart_with_one_blas_thread(tmp_path):
+    """Serial multistart in a fresh process with OpenBLAS at one thread, as dask's workers run it.
+
+    SLSQP's iterations amplify the last-bit differences that OpenBLAS's thread
+    count makes (measured: 4e-6 in the optimum after three iterations), so an
+    optimisation is bit for bit only at equal BLAS thread counts; dask starts
+    its workers with OMP/OPENBLAS/MKL_NUM_THREADS=1.
+    """
+    out = tmp_path / "serial_multistart.npz"
+    code = ("import sys, numpy as np; from helixswim.analysis import optimal; "
+            f"r = optimal.multistart(**{MULTISTART!r}); np.savez(sys.argv[1], **r)")
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+           "HELIXSWIM_CACHE": "off"}
+    subprocess.run([sys.executable, "-c", code, str(out)], env=env, check=True, timeout=600)
+    with np.load(out) as f:
+        return {k: f[k] for k in f.files}
+
+
 @pytest.mark.slow
-def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache):
+def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache, tmp_path):
     """An SBT map (a grid, chunked) and a phase scan (one task per phase) on two worker processes."""
     distributed = pytest.importorskip("distributed")
     law = hs.SBT()
     serial_map = motility.circulation_map(law, rh_edges=RH_EDGES, alpha_edges=ALPHA_EDGES)
     phis = np.linspace(0, 2 * np.pi, 4, endpoint=False)
     serial_scan = phase.phase_scan(phis, drag=hs.RFT())
+    serial_opt = _multistart_with_one_blas_thread(tmp_path)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
                                   silence_logs=40) as cluster, distributed.Client(cluster) as client:
         ex = client.get_executor()
         remote_map = motility.circulation_map(law, rh_edges=RH_EDGES, alpha_edges=ALPHA_EDGES, executor=ex)
         remote_scan = phase.phase_scan(phis, drag=hs.RFT(), executor=ex)
+        remote_opt = optimal.multistart(**MULTISTART, executor=ex)
     for key in ("circ_Y", "circ_theta", "valid"):
         np.testing.assert_array_equal(remote_map[key], serial_map[key])
     np.testing.assert_array_equal(remote_scan, serial_scan)
+    for key in ("starts", "params", "values", "start_values", "success"):  # bit for bit at equal BLAS threads
+        np.testing.assert_array_equal(remote_opt[key], serial_opt[key], err_msg=key)
+    assert serial_opt["params"].shape[0] == 2 and np.all(np.isfinite(serial_opt["values"]))
 
 
 def test_sweeps_on_threads_give_the_serial_result_bit_for_bit(no_cache):

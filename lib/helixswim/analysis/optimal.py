@@ -60,6 +60,7 @@ alpha in [ALPHA_MARGIN, 1 - ALPHA_MARGIN] and r_h in [RH_MIN, RH_MAX] on every s
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 from scipy.optimize import minimize
@@ -71,6 +72,7 @@ from ..paper.parameters import GEL_STROKE as _G
 from ..quadrature import gauss_legendre, ladder_nodes
 from ..strokes import Loop
 from ..tools.cache import cached_arrays
+from ..tools.parallel import map_pieces
 from .motility import connection_and_curl
 
 __all__ = ["fourier_loop", "ellipse_params", "gel_comparison", "dissipation_metric", "stroke_measures", "optimise_stroke",
@@ -510,8 +512,19 @@ def random_starts(n_random: int, *, level: float, seed: int = 0, n_harm: int = 3
     return np.array(out)
 
 
+def _multistart_one(p0, *, target, level, drag, n, maxiter, scale):
+    """One start of :func:`multistart`: (start value, optimum, its value, success); module level for executors."""
+    s_val = stroke_measures(p0, drag=drag, n=n, work=False)[target]
+    try:
+        opt = optimise_stroke(p0, target=target, constraint="perimeter", level=level, drag=drag, n=n,
+                              maxiter=maxiter, scale=scale, keep_best=True)
+    except ValueError:  # the optimiser ended outside the domain: a failed start, kept as such
+        return s_val, np.full_like(p0, np.nan), np.nan, False
+    return s_val, opt.params, opt.value, bool(opt.success)
+
+
 def multistart(target: str = "dY", *, n_random: int = 7, seed: int = 0, drag=None, n: int = 48, maxiter: int = 30,
-               same: float = 0.01) -> dict[str, np.ndarray]:
+               same: float = 0.01, executor=None) -> dict[str, np.ndarray]:
     r"""Maximise :math:`|\Delta Y|` or :math:`|\Delta\theta|` at the gel loop's perimeter from several starts (cached).
 
     The starts are the gel loop (:func:`ellipse_params` of the paper's stroke)
@@ -533,6 +546,9 @@ def multistart(target: str = "dY", *, n_random: int = 7, seed: int = 0, drag=Non
     same : float
         Two optima are "the same" when their magnitudes differ by at most
         this fraction of the best.
+    executor : concurrent.futures.Executor, optional
+        Runs the starts as independent tasks (default: serially); the result
+        does not depend on it, bit for bit, and neither does the cache key.
 
     Returns
     -------
@@ -557,22 +573,12 @@ def multistart(target: str = "dY", *, n_random: int = 7, seed: int = 0, drag=Non
     starts = np.vstack([gel[None, :], random_starts(n_random, level=level, seed=seed, n_harm=(gel.size // 2 - 1) // 2, n=n)])
 
     def compute():
-        params, vals, s_vals, ok = [], [], [], []
-        for p0 in starts:
-            s_vals.append(stroke_measures(p0, drag=drag, n=n, work=False)[target])
-            try:
-                opt = optimise_stroke(p0, target=target, constraint="perimeter", level=level, drag=drag, n=n,
-                                      maxiter=maxiter, scale=abs(m_gel[target]), keep_best=True)
-            except ValueError:  # the optimiser ended outside the domain: a failed start, kept as such
-                params.append(np.full_like(p0, np.nan))
-                vals.append(np.nan)
-                ok.append(False)
-                continue
-            params.append(opt.params)
-            vals.append(opt.value)
-            ok.append(opt.success)
-        return {"starts": starts, "params": np.array(params), "values": np.array(vals),
-                "start_values": np.array(s_vals), "success": np.array(ok)}
+        one = partial(_multistart_one, target=target, level=level, drag=drag, n=n, maxiter=maxiter,
+                      scale=abs(m_gel[target]))
+        rows = map_pieces(one, list(starts), executor=executor)
+        return {"starts": starts, "params": np.array([r[1] for r in rows]),
+                "values": np.array([r[2] for r in rows], dtype=float),
+                "start_values": np.array([r[0] for r in rows]), "success": np.array([r[3] for r in rows])}
 
     out = dict(cached_arrays("stroke_multistart", (target, starts, level, n, maxiter, drag.cache_key()), compute))
     mag = np.abs(out["values"])  # NaN for a start whose optimum left the domain
