@@ -27,3 +27,13 @@ def test_the_measurement_is_made_once_and_then_read_back(tmp_path, monkeypatch):
 def test_repeats_must_be_a_positive_integer(bad):
     with pytest.raises(ValueError, match="repeats must be a positive integer"):
         cost.measured_cost(repeats=bad)
+
+
+def test_the_real_measurement_runs_the_registered_cases(tmp_path, monkeypatch):
+    """No fake: the cases measured_cost names exist and report what it reads (a renamed case fails here)."""
+    monkeypatch.setenv("HELIXSWIM_CACHE", str(tmp_path))
+    out = cost.measured_cost(repeats=1)
+    assert int(out["maps_configurations"]) == 512 * 512
+    assert int(out["connection_configurations"]) == 512 * 512
+    assert 0 < float(out["connection_per_config_s"]) < float(out["maps_per_config_s"]) * 100
+    assert float(out["mean_quadrature_nodes"]) > 0

@@ -9,7 +9,7 @@ cases through the benchmark runner (:func:`helixswim.tools.bench.time_case`):
 * ``connection_512`` of :mod:`helixswim.tools.benchmarks.core` -- the
   connection on the 512 x 512 benchmark grid (alpha in (0, 1), r_h log-spaced
   on [0.005, 10]);
-* ``maps_512`` of :mod:`helixswim.tools.benchmarks.maps` -- the connection and
+* ``maps_512_readme_grid`` of :mod:`helixswim.tools.benchmarks.maps` -- the connection and
   both motility maps of chapter 3 on its 512 x 512 grid.
 
 The result is stored with :func:`helixswim.tools.cache.cached_arrays`. Its key
@@ -33,13 +33,13 @@ from .cache import cached_arrays
 __all__ = ["measured_cost"]
 
 #: version of the measurement protocol below (part of the cache key): raise it when _measure changes
-_PROTOCOL = 1
+_PROTOCOL = 2
 
 
 def _measure(repeats: int) -> dict[str, np.ndarray]:
     conn = bench.time_case(core.connection_512(), repeats, trace_memory=False)
-    both = bench.time_case(maps.maps_512(), repeats, trace_memory=False)
-    n_maps = both["meta"]["configurations"]
+    both = bench.time_case(maps.maps_512_readme_grid(), repeats, trace_memory=False)
+    n_maps = both["meta"]["units"]
     return {
         "connection_per_config_s": np.array(conn["per_unit_s"]),
         "connection_times_s": np.array(conn["times_s"]),
