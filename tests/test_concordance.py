@@ -268,3 +268,25 @@ def test_book_links_to_the_paper_go_where_the_concordance_says():
                     bad.append(f"{name}: {m.group(0)} ({kind} {n}: {sorted(places.get((kind, n), ()))})")
     assert seen > 10, "expected the chapters to link their paper citations"
     assert not bad, "links to the wrong place:\n" + "\n".join(bad)
+
+
+def test_every_claim_source_reads_in_printed_numbers():
+    """The claims' ``source=`` strings (read statically) show no LaTeX label once rewritten for display."""
+    import ast
+    import re
+    from pathlib import Path
+
+    from helixswim.paper import concordance
+
+    root = Path(concordance.__file__).parent / "claims"
+    sources = []
+    for path in sorted(root.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.keyword) and node.arg == "source" and isinstance(node.value, ast.Constant) \
+                    and isinstance(node.value.value, str):
+                sources.append(node.value.value)
+    assert len(sources) >= 30, len(sources)
+    label = re.compile(r"\b(sec|fig|eq|app):|Eqs?\. [A-Za-z]")
+    assert any(label.search(s) for s in sources)  # the raw sources do use labels, so the check can fail
+    left = [(s, concordance.to_printed(s)) for s in sources if label.search(concordance.to_printed(s))]
+    assert not left, left

@@ -208,8 +208,9 @@ def _detail_row(ncol: int, summary: str, body: str) -> str:
 
 
 def _claim_head(c) -> str:
-    # the id in plain text: the source, in the paper's printed numbers, is what the reader follows
-    return f'<span class="claim-id">{_escape(c.id)}</span><br><span style="font-size:0.9em;color:#555">{ascii_math(c.source)}</span>'
+    # the id in plain text: the source, in the paper's printed numbers (a claim's source_printed, which
+    # rewrites LaTeX labels through the concordance), is what the reader follows
+    return f'<span class="claim-id">{_escape(c.id)}</span><br><span style="font-size:0.9em;color:#555">{ascii_math(getattr(c, "source_printed", c.source))}</span>'
 
 
 def _table(headers, body: str, caption: str | None) -> HTMLTable:

@@ -254,7 +254,7 @@ def text_errata(results, width: int | None = None) -> str:
         return "Errata: none recorded."
     parts = [f"Errata ({len(errata)}):"]
     for n, c in enumerate(errata, 1):
-        parts.append(f"{n}. [{c.id}] {c.source}")
+        parts.append(f"{n}. [{c.id}] {c.source_printed}")
         for label, text in (("printed", c.printed), ("corrected", c.corrected), ("evidence", c.evidence)):
             parts.append(textwrap.fill(text or "(not given)", width, initial_indent=f"   {label:>9}: ",
                                        subsequent_indent=" " * 14))
@@ -305,14 +305,14 @@ def errata_html(results) -> str:
     errata = [c for c in _claims(results) if c.status == "erratum"]
     if not errata:
         return "<p>No erratum is recorded in the registry.</p>"
-    rows = [[f"{c.id} ({c.source})", _tex_or_text(c.printed_tex, c.printed), _tex_or_text(c.corrected_tex, c.corrected),
+    rows = [[f"{c.id} ({c.source_printed})", _tex_or_text(c.printed_tex, c.printed), _tex_or_text(c.corrected_tex, c.corrected),
              c.evidence] for c in errata]
     return html_table(["erratum (source)", "printed", "corrected", "evidence"], rows)
 
 
 def identities_html(results) -> str:
     """The identity checks (kind ``"identity"``): what each confirms, kept apart from the reproduced claims."""
-    rows = [[c.id, c.source, c.paper, c.computed, c.status] for c in _claims(results, "identity")]
+    rows = [[c.id, c.source_printed, c.paper, c.computed, c.status] for c in _claims(results, "identity")]
     if not rows:
         return "<p>No identity check is registered.</p>"
     return html_table(["id", "source", "statement", "computed", "status"], rows)

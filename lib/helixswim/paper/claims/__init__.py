@@ -176,6 +176,13 @@ class Claim:
         return self.tolerance_reason
 
     @property
+    def source_printed(self) -> str:
+        """The source with the paper's LaTeX labels rewritten as its printed numbers ("sect. 3, Eq. (8)")."""
+        from ..concordance import to_printed  # lazy: the concordance is only needed to display a claim
+
+        return to_printed(self.source)
+
+    @property
     def unexpected(self) -> bool:
         """True if the status is not the expected one (None: expected to hold or be an erratum)."""
         if self.expected_status is None:
