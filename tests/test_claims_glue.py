@@ -142,8 +142,7 @@ def test_chapter_glues_only_computed_verdicts(path):
 
 
 #: notebooks whose prose still types a verdict, with the owner who will glue it (strict: remove when fixed)
-TYPED_VERDICTS_PENDING = {"ch3_motility_maps.ipynb": "the reader helper owns chapter 3 (claims alpha-optimum, "
-                                                     "map-integral-translation, map-integral-rotation)"}
+TYPED_VERDICTS_PENDING: dict[str, str] = {}
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
