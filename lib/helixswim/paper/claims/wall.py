@@ -156,10 +156,16 @@ SBT_GAIN_MIN = 2.0
 #: the RFT optimum "is still good" under SBT when, projected into the admissible set, it reaches this
 #: fraction of the SBT optimum (a stroke within 10 % of the best is good by any practical reading)
 STILL_GOOD = 0.9
+#: the two thresholds above were written after an exploratory run (seed 0 of the random starts, the run
+#: chapter 6 shows) had printed its numbers, so that run cannot test them. The verdicts are taken instead
+#: on an independent replicate: the same optimisation from the random starts of this seed, which was
+#: first computed after the thresholds and this seed were committed (git history of this file).
+REPLICATE_SEED = 1
 
 
 def _sbt_runs():
-    return GAP_C, sbt_optima(c=GAP_C)
+    """(c, the replicate run the verdicts use, the exploratory run chapter 6 shows)."""
+    return GAP_C, sbt_optima(c=GAP_C, seed=REPLICATE_SEED), sbt_optima(c=GAP_C)
 
 
 def _best(runs, case, key):
@@ -170,31 +176,36 @@ def _best(runs, case, key):
 @claim("sbt-optimal-gain")
 def sbt_optimal_gain() -> Claim:
     """Beyond the paper: inside SBT's admissible set, optimised loops still beat the gel loop (perimeter and work)."""
-    c, runs = _sbt_runs()
+    c, runs, explored = _sbt_runs()
     gel = runs["gel"]
-    gain, gain_random = {}, {}
+    gain, gain_random, gain_explored = {}, {}, {}
     for case, key in (("dY-perimeter", 0), ("dtheta-perimeter", 1), ("dY-work", 0), ("dtheta-work", 1)):
         vals, best = _best(runs, case, key)
         gain[case] = best / abs(gel[key])
         gain_random[case] = float(np.nanmax(vals[1:])) / abs(gel[key])
+        gain_explored[case] = _best(explored, case, key)[1] / abs(gel[key])
     ok = all(v > SBT_GAIN_MIN for v in gain_random.values())
     return Claim(
         id="sbt-optimal-gain",
         source="sect. 4.2 (the maps' best loops; beyond the paper, with slender-body theory)",
         paper="contours of the maps give the best loops (RFT; chapter 3's optima have touching coils)",
         computed=("exact SBT gains over the gel loop of the best admissible loop (gap >= "
-                  f"{c:g} r_f): " + ", ".join(f"{k} x{v:.1f}" for k, v in gain.items())),
+                  f"{c:g} r_f; replicate, random starts of seed {REPLICATE_SEED}): "
+                  + ", ".join(f"{k} x{v:.1f}" for k, v in gain.items())),
         tolerance_reason=(f"the best optimum from the random Fourier starts alone beats the gel loop's SBT value "
                           f"by more than x{SBT_GAIN_MIN:g} in each of the four cases (max |dY|, |dtheta| at the gel "
                           "loop's perimeter and at its work); values from the exact SBT line integral, not the "
-                          "optimiser's surrogate. Caveat: the threshold was written after an exploratory run had "
-                          "printed preliminary gains, so it is not a blind one"),
+                          "optimiser's surrogate. The threshold was written after the exploratory run (seed 0, the one "
+                          "chapter 6 shows) had printed its gains, so the verdict is taken on an independent "
+                          f"replicate (random starts of seed {REPLICATE_SEED}), first run after the threshold was "
+                          "committed"),
         tolerance=SBT_GAIN_MIN,
         status="holds" if ok else "differs",
         expected_status="holds",
         beyond_paper=True,
         value={**{f"gain {k}": float(v) for k, v in gain.items()},
                **{f"gain_random {k}": float(v) for k, v in gain_random.items()}},
+        extra={"exploratory_gain": gain_explored, "replicate_seed": REPLICATE_SEED},
         evidence=("SLSQP on a spline surrogate of the SBT maps from the gel loop and seven random Fourier loops, "
                   "each optimum re-evaluated exactly (helixswim.analysis.sbt_optimal.sbt_optima); local optima, so "
                   "the gains are lower bounds"),
@@ -204,11 +215,11 @@ def sbt_optimal_gain() -> Claim:
 @claim("sbt-rft-optimum-transfer")
 def sbt_rft_optimum_transfer() -> Claim:
     """Beyond the paper: is chapter 3's RFT rotation optimum, made admissible, still good under SBT?"""
-    c, runs = _sbt_runs()
-    frac = {}
+    c, runs, explored = _sbt_runs()
+    frac, frac_explored = {}, {}
     for case in ("dtheta-perimeter", "dtheta-work"):
-        _, best = _best(runs, case, 1)
-        frac[case] = abs(float(runs[case + ":rft"][1])) / best
+        frac[case] = abs(float(runs[case + ":rft"][1])) / _best(runs, case, 1)[1]
+        frac_explored[case] = abs(float(explored[case + ":rft"][1])) / _best(explored, case, 1)[1]
     ok = all(v >= STILL_GOOD for v in frac.values())
     return Claim(
         id="sbt-rft-optimum-transfer",
@@ -219,12 +230,15 @@ def sbt_rft_optimum_transfer() -> Claim:
                   + ", ".join(f"{k} {v:.3f}" for k, v in frac.items())),
         tolerance_reason=(f"'still good' read as reaching at least {STILL_GOOD:.0%} of the SBT optimum's |dtheta| "
                           "at the same perimeter or work, after projection (the nearest admissible loop in "
-                          "Fourier coefficients at the same size). Caveat: the 90% reading was written after an "
-                          "exploratory run had printed preliminary numbers, so it is not a blind threshold"),
+                          "Fourier coefficients at the same size); the SBT optimum from the replicate run (random starts "
+                          f"of seed {REPLICATE_SEED}). The 90% reading was written after the exploratory run (seed 0) "
+                          "had printed its numbers, so the verdict is taken on the replicate, first run after the "
+                          "reading was committed"),
         tolerance=STILL_GOOD,
         status="holds" if ok else "differs",
         expected_status="differs",
         beyond_paper=True,
         value=frac,
         unit="",
+        extra={"exploratory": frac_explored, "replicate_seed": REPLICATE_SEED},
     )
