@@ -50,7 +50,6 @@ LINE_LENGTH = 80
 #: formatting (median / longest non-blank lines). Strict: once a chapter meets the targets, its
 #: entry must go, so the limits are enforced from then on.
 OVER_LENGTH = {
-    "ch3_motility_maps": "median 10.5, longest 31",
     "explore": "median 6.5, longest 12",
 }
 

@@ -88,11 +88,12 @@ from ..quadrature import gauss_legendre, nodes_for_wavenumber
 from ..solver import admissible as solver_admissible
 from .. import closed_form
 from ..solver import _check_extent, _fast_path, _needed_nodes, solve_admissible, solve_shape, velocities
-from ..strokes import Loop
+from ..strokes import Loop, net_displacement
 from ..tools.cache import CORE, cached_arrays
 from ..tools.parallel import map_array_chunks
 
-__all__ = ["motility_map", "connection_and_curl", "area_integral", "rectangle_integral", "map_on_log_grid"]
+__all__ = ["motility_map", "connection_and_curl", "area_integral", "rectangle_integral", "map_on_log_grid",
+           "green_check", "worst_relative_gap", "map_peak_alpha"]
 
 #: complex-step size (relative for r_h, absolute for alpha)
 STEP = 1e-30
@@ -391,6 +392,83 @@ def area_integral(loop, *, drag=None, rtol: float = 1e-10, n_max: int = 2048):
         n = n if ok_t else 2 * n
         cur, scale = estimate(n, n_lam)
     raise ValueError(f"area_integral did not converge to rtol={rtol:g} with {n_max} loop samples")
+
+
+def green_check(loops: dict, *, drag=None, rtol: float = 1e-8) -> dict:
+    r"""Green's theorem on each loop: the line integral of the connection and the area integral of the maps.
+
+    Parameters
+    ----------
+    loops : dict of str to Loop
+        The strokes, by name.
+    drag : DragLaw, optional
+        The drag law of both integrals (default: RFT with drag ratio 2).
+    rtol : float
+        Convergence tolerance of :func:`area_integral`.
+
+    Returns
+    -------
+    dict of str to (ndarray, ndarray)
+        For each name, ``(line, area)``: the net (dY, dtheta) from the line
+        integral around the loop and from the area integral inside it.
+
+    Notes
+    -----
+    Eqs. (30)-(33) of the paper: :math:`\oint\mathbf M\cdot d\mathbf q=\iint_V c\,dr_h\,d\alpha`.
+    """
+    return {name: (np.array(net_displacement(loop, drag=drag)),
+                   np.array(area_integral(loop, drag=drag, rtol=rtol)))
+            for name, loop in loops.items()}
+
+
+def worst_relative_gap(pairs: dict) -> float:
+    r"""Largest :math:`\max|a-b|/\max|a|` over the ``(a, b)`` pairs of :func:`green_check`.
+
+    Parameters
+    ----------
+    pairs : dict of str to (array_like, array_like)
+        E.g. line and area integrals by loop; the first of each pair sets the scale.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If ``pairs`` is empty.
+    """
+    if not pairs:
+        raise ValueError("pairs must hold at least one (line, area) pair; got none")
+    return float(max(np.abs(np.asarray(a) - np.asarray(b)).max() / np.abs(np.asarray(a)).max()
+                     for a, b in pairs.values()))
+
+
+def map_peak_alpha(grid: dict, *, rh_min: float = 0.1) -> np.ndarray:
+    r"""The :math:`\alpha` at which each motility-map density :math:`|r_h\alpha c|` peaks, over :math:`r_h\ge r_{min}`.
+
+    Parameters
+    ----------
+    grid : dict
+        From :func:`map_on_log_grid` (``rh`` (nr,), ``alpha`` (na,), ``scaled`` (na, nr, 2)).
+    rh_min : float
+        Least :math:`r_h` of the columns searched.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        The grid :math:`\alpha` of the peak of the translation map and of the rotation map.
+
+    Raises
+    ------
+    ValueError
+        If no column of the grid has :math:`r_h\ge r_{min}`.
+    """
+    keep = np.asarray(grid["rh"]) >= rh_min
+    if not keep.any():
+        raise ValueError(f"rh_min must be at most the grid's largest r_h {np.max(grid['rh']):g}; got {rh_min!r}")
+    dens = np.abs(np.asarray(grid["scaled"])[:, keep])
+    return np.asarray(grid["alpha"])[dens.max(axis=1).argmax(axis=0)]
 
 
 def map_on_log_grid(n_alpha: int = 200, n_rh: int = 200, *, rh_range=(0.03, 10.0), alpha_range=(0.01, 0.995), drag=None):

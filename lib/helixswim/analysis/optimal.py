@@ -76,11 +76,13 @@ from ..tools.parallel import map_pieces
 from .motility import connection_and_curl
 
 __all__ = ["fourier_loop", "ellipse_params", "gel_comparison", "dissipation_metric", "stroke_measures", "optimise_stroke",
-           "StrokeOptimum", "random_starts", "multistart"]
+           "StrokeOptimum", "random_starts", "multistart", "GEL_COMPARISON_CASES", "gain_over_gel"]
 
 ALPHA_MARGIN = 0.01
 RH_MIN = 0.02
 RH_MAX = 10.0
+#: the optimisations of :func:`gel_comparison`, by name: "<target>-<constraint>" (and the zero-rotation one)
+GEL_COMPARISON_CASES = ("dY-perimeter", "dtheta-perimeter", "dY-work", "dtheta-work", "dY-zero-rotation")
 N_SAMPLES = 128
 
 
@@ -448,6 +450,33 @@ def gel_comparison(*, drag=None, n: int = 128, maxiter: int = 40) -> dict[str, n
         return out
 
     return cached_arrays("gel_comparison", (drag.cache_key(), n, maxiter, gel), compute)
+
+
+def gain_over_gel(comparison: dict, case: str) -> float:
+    r"""How many times the gel loop's displacement an optimal stroke of :func:`gel_comparison` achieves.
+
+    Parameters
+    ----------
+    comparison : dict
+        From :func:`gel_comparison`.
+    case : str
+        One of :data:`GEL_COMPARISON_CASES`; its target (``dY`` or ``dtheta``,
+        the part before the first ``-``) is the displacement compared.
+
+    Returns
+    -------
+    float
+        The case's target displacement over the gel loop's (signed).
+
+    Raises
+    ------
+    ValueError
+        If ``case`` is not one of :data:`GEL_COMPARISON_CASES`.
+    """
+    if case not in GEL_COMPARISON_CASES:
+        raise ValueError(f"case must be one of {GEL_COMPARISON_CASES}; got {case!r}")
+    i = 0 if case.split("-")[0] == "dY" else 1
+    return float(comparison[case + ":measures"][i] / comparison["gel:measures"][i])
 
 
 def _vec(m):

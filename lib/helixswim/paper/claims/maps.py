@@ -10,7 +10,7 @@ from ...drag import RFT
 from ...solver import connection
 from ...strokes import gel_loop, net_displacement
 from .. import parameters as PP
-from ..printed.appendix import appendix_connection_mp
+from ..printed.appendix import appendix_check_grid, appendix_connection_mp
 from . import Claim, claim
 
 
@@ -20,7 +20,7 @@ OPT_SEED = 0
 
 
 def _appendix_grid():
-    a, r = np.meshgrid(np.array([1e-3, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99]), np.geomspace(1e-3, 1e3, 9), indexing="ij")
+    a, r = appendix_check_grid()
     num = connection(a, r)
     printed = appendix_connection_mp(a, r)
     scale = np.max(np.abs(num), axis=-1, keepdims=True)

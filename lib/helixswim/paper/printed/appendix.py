@@ -35,8 +35,9 @@ import math
 import numpy as np
 
 from ..._checks import broadcast, check_alpha, check_positive
+from ...solver import connection
 
-__all__ = ["appendix_beta", "appendix_connection", "appendix_connection_mp"]
+__all__ = ["appendix_beta", "appendix_connection", "appendix_connection_mp", "appendix_check_grid", "appendix_row_errors"]
 
 
 def _printed(a, r, k, sin, cos):
@@ -201,3 +202,44 @@ def appendix_connection_mp(alpha, rh, *, dps: int | None = None):
             m, _ = _printed(am, rm, km, mpmath.sin, mpmath.cos)
             out[idx] = [[float(m[0][0]), float(m[0][1])], [float(m[1][0]), float(m[1][1])]]
     return out
+
+
+def appendix_check_grid():
+    r"""The :math:`(\alpha, r_h)` grid on which the book and the claims compare the appendix with the solver.
+
+    Returns
+    -------
+    alpha, rh : ndarray, shape (7, 9)
+        :math:`\alpha\in\{10^{-3},0.1,0.3,0.5,0.7,0.9,0.99\}` by nine
+        :math:`r_h` from :math:`10^{-3}` to :math:`10^{3}`, log-spaced.
+    """
+    return np.meshgrid([1e-3, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99], np.geomspace(1e-3, 1e3, 9), indexing="ij")
+
+
+def appendix_row_errors(alpha, rh, *, flip_rotation: bool = True):
+    r"""Largest error of each row of the printed connection against the solver, relative to the row's scale.
+
+    Parameters
+    ----------
+    alpha, rh : array_like
+        Configurations, as for :func:`appendix_connection_mp`.
+    flip_rotation : bool
+        Compare minus the printed rotation row (the paper's own :math:`\theta`
+        convention; the print has the opposite sign, claim ``appendix-rotation-sign``).
+
+    Returns
+    -------
+    err_y, err_theta : float
+        :math:`\max|M^{printed}-M|/\max_j|M_{\cdot j}|` over the grid for the
+        translation row and the rotation row, the scale being the largest entry
+        of that row of the solver's connection at each configuration.
+
+    Raises
+    ------
+    ValueError
+        For alpha outside [0, 1), rh <= 0 or non-finite input.
+    """
+    num, printed = connection(alpha, rh), appendix_connection_mp(alpha, rh)
+    sign = np.array([1.0, -1.0 if flip_rotation else 1.0])[:, None]
+    err = np.abs(printed * sign - num) / np.abs(num).max(axis=-1, keepdims=True)
+    return float(err[..., 0, :].max()), float(err[..., 1, :].max())
