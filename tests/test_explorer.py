@@ -138,3 +138,29 @@ def test_widget_explorer_has_an_animate_button():
     notes = [c.value for row in box.children if hasattr(row, "children") for c in row.children if hasattr(c, "value")]
     assert any("live Python kernel" in n and "make lab" in n for n in notes)
     plt.close("all")
+
+
+def test_explore_phase_lags_is_explore_stroke_at_each_lag():
+    phis = [0.0, np.pi / 2]
+    results = explorer.explore_phase_lags(phis, ratio=1.5, models=["full"])
+    assert [r.params["phi"] for r in results] == phis
+    assert all(r.params["ratio"] == 1.5 and list(r.dY) == ["full"] for r in results)
+    assert results[0].dY["full"] == explorer.explore_stroke(phi=0.0, ratio=1.5, models=["full"]).dY["full"]
+    # phi = pi/2 collapses the gel loop onto a curve: a reciprocal stroke, no net motion (1e-10 of the phi = 0 value)
+    assert abs(results[1].dY["full"]) < 1e-10 * abs(results[0].dY["full"])
+    with pytest.raises(ValueError, match="models"):
+        explorer.explore_phase_lags(phis, models=["no-such-model"])
+
+
+def test_rotation_map_background_is_the_rotation_component():
+    rh, alpha = np.geomspace(0.03, 10, 6), np.geomspace(0.01, 0.995, 4)
+    curl = np.stack([np.ones((4, 6)), np.arange(24.0).reshape(4, 6)], axis=-1)
+    brh, bal, vals, label = explorer.rotation_map_background({"rh": rh, "alpha": alpha, "curl": curl})
+    np.testing.assert_array_equal(vals, curl[..., 1])
+    assert brh is not None and np.array_equal(brh, rh) and np.array_equal(bal, alpha)
+    assert "rotation map" in label
+    fig = explorer.explorer_figure(explorer.explore_stroke(models=["full"]), background=(brh, bal, vals, label))
+    assert fig.axes[-1].get_ylabel() == label  # the colour bar carries the label
+    plt.close(fig)
+    with pytest.raises(ValueError, match="curl"):
+        explorer.rotation_map_background({"rh": rh, "alpha": alpha, "curl": curl[:, :5]})

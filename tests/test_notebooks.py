@@ -49,9 +49,7 @@ LINE_LENGTH = 80
 #: chapters that do not meet the cell-length targets yet, with their numbers after the 80-column
 #: formatting (median / longest non-blank lines). Strict: once a chapter meets the targets, its
 #: entry must go, so the limits are enforced from then on.
-OVER_LENGTH = {
-    "explore": "median 6.5, longest 12",
-}
+OVER_LENGTH: dict[str, str] = {}
 
 pytestmark = pytest.mark.parametrize("name", NOTEBOOKS)
 

@@ -31,8 +31,8 @@ from ..strokes import MODELS, Loop, gel_loop, net_displacement
 from . import plotting, tables
 from .animation import stroke_animation_html
 
-__all__ = ["SLIDERS", "StrokeResult", "explore_stroke", "explorer_figure", "explorer_table", "explorer_animation",
-           "build_explorer"]
+__all__ = ["SLIDERS", "StrokeResult", "explore_stroke", "explore_phase_lags", "explorer_figure", "explorer_table",
+           "rotation_map_background", "explorer_animation", "build_explorer"]
 
 #: slider name -> (label, minimum, maximum, step, default); defaults are the gel helix of section 3.5
 SLIDERS = {
@@ -112,6 +112,31 @@ def explore_stroke(alpha_bar=_GEL["alpha_bar"], d_alpha=_GEL["d_alpha"], rh_bar=
     for m in models:
         dY[m], dth[m] = net_displacement(loop, drag=drag, model=m)
     return StrokeResult(params=params, loop=loop, dY=dY, dtheta=dth)
+
+
+def explore_phase_lags(phis, *, ratio: float = 2.0, models=None) -> list[StrokeResult]:
+    r""":func:`explore_stroke` at each phase lag, with the gel swimmer's dimensions.
+
+    Parameters
+    ----------
+    phis : sequence of float
+        Phase lags :math:`\phi` (radians).
+    ratio : float
+        Drag anisotropy :math:`\zeta_\perp/\zeta_\parallel`, > 0.
+    models : sequence of str, optional
+        Keys of :data:`helixswim.strokes.MODELS`; default all registered models.
+
+    Returns
+    -------
+    list of StrokeResult
+        One per phase lag, in the order given.
+
+    Raises
+    ------
+    ValueError
+        As :func:`explore_stroke`.
+    """
+    return [explore_stroke(phi=phi, ratio=ratio, models=models) for phi in phis]
 
 
 def _results(results):
@@ -240,6 +265,44 @@ def explorer_figure(result: StrokeResult, *, background=None, ax=None, n: int = 
         ax.set_title(rf"{full}: $\Delta Y/\ell$ = {result.dY[full]:.3e}, $\Delta\theta$ = {result.dtheta[full]:.3e}",
                      fontsize=9)
     return fig
+
+
+#: colour-bar label of :func:`rotation_map_background`
+ROTATION_MAP_LABEL = (r"rotation map $c_\theta$ (rad per unit area of the $(r_h,\alpha)$ plane), "
+                      r"$\zeta_\perp/\zeta_\parallel=2$")
+
+
+def rotation_map_background(grid: dict, *, label: str = ROTATION_MAP_LABEL):
+    r"""The rotation motility map :math:`c_\theta` as the ``background`` of :func:`explorer_figure`.
+
+    By Green's theorem the net rotation of a stroke is the integral of this map
+    inside its loop (Eqs. (31) and (33) of the paper), so the explorer draws the
+    loop over it.
+
+    Parameters
+    ----------
+    grid : dict
+        From :func:`helixswim.analysis.motility.map_on_log_grid`: ``rh`` (nr,),
+        ``alpha`` (na,) and ``curl`` (na, nr, 2).
+    label : str
+        The colour bar's label; the default names the map and the drag ratio of
+        the default grid.
+
+    Returns
+    -------
+    tuple
+        ``(rh, alpha, curl[..., 1], label)``.
+
+    Raises
+    ------
+    ValueError
+        If ``grid["curl"]`` is not of shape (len(alpha), len(rh), 2).
+    """
+    rh, alpha, curl = np.asarray(grid["rh"]), np.asarray(grid["alpha"]), np.asarray(grid["curl"])
+    if curl.shape != (alpha.size, rh.size, 2):
+        raise ValueError(f"grid['curl'] must have shape (len(alpha), len(rh), 2) = ({alpha.size}, {rh.size}, 2); "
+                         f"got {curl.shape}")
+    return rh, alpha, curl[..., 1], label
 
 
 def explorer_animation(alpha_bar=_GEL["alpha_bar"], d_alpha=_GEL["d_alpha"], rh_bar=_GEL["rh_bar"], d_rh=_GEL["d_rh"], phi=0.0, ratio=2.0,
