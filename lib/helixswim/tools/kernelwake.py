@@ -49,7 +49,7 @@ def sliced(get_msg, *, slice_s: float = SLICE_S):
     ----------
     get_msg : coroutine function
         ``get_msg(self, timeout=None)`` that returns a message or raises
-        :class:`queue.Empty` when ``timeout`` seconds pass (None: wait forever).
+        ``queue.Empty`` when ``timeout`` seconds pass (None: wait forever).
     slice_s : float
         The longest single wait, > 0.
 

@@ -19,10 +19,8 @@ from ...analysis.smallradius_studies import (
     RATIOS,
     eps_scaling,
     phase_maxima,
-    phase_results,
     solver_coefficients,
 )
-from ...drag import RFT
 from ...models import _smallamp_generated as G
 from ...models.smallradius import (
     small_radius_terms,

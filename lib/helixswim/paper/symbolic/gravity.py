@@ -120,7 +120,10 @@ def omega_y_eps2():
     sympy expression (the coefficient of eps^2) in G, Omega, Phi, k, r_h', zeta_par, zeta_perp
     """
     R = _resistance(2)
-    co = lambda e, n: sp.expand(e).coeff(eps, n)
+
+    def co(e, n):
+        return sp.expand(e).coeff(eps, n)
+
     Ra0, Rc0, Rb1, Rb2 = co(R[1, 1], 0), co(R[4, 4], 0), co(R[1, 4], 1), co(R[1, 4], 2)
     if sp.simplify(Rb1) != 0:
         raise AssertionError("R_b should start at O(eps^2)")
