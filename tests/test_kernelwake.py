@@ -2,9 +2,11 @@
 
 import asyncio
 import socket as pysocket
+from pathlib import Path
 from queue import Empty
 
 import pytest
+import yaml
 import zmq
 import zmq.asyncio
 from jupyter_client.channels import AsyncZMQSocketChannel
@@ -12,6 +14,7 @@ from jupyter_client.session import Session
 
 from helixswim.tools import kernelwake
 
+ROOT = Path(__file__).resolve().parents[1]
 #: a wait counts as hung if it has not returned after this long (the patched one returns within one slice)
 HUNG_S = 3.0
 
@@ -96,7 +99,10 @@ def test_sliced_returns_the_first_message_and_rejects_a_bad_slice():
         kernelwake.sliced(get_msg, slice_s=0)
 
 
-def test_install_patches_once():
-    kernelwake.install()  # the pytest plugin has already run it
-    assert getattr(AsyncZMQSocketChannel.get_msg, "__helixswim_sliced__", False)
-    assert kernelwake.install() is False
+def test_both_notebook_runners_load_it():
+    """nbmake runs inside this pytest process, which loaded the plugin; the book build loads the extension."""
+    assert getattr(AsyncZMQSocketChannel.get_msg, "__helixswim_sliced__", False), (
+        "pyproject.toml's addopts must load -p helixswim.tools.kernelwake")
+    assert kernelwake.install() is False  # patched once only
+    config = yaml.safe_load((ROOT / "_config.yml").read_text())
+    assert "helixswim.tools.kernelwake" in config["sphinx"]["extra_extensions"]
