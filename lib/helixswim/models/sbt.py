@@ -79,7 +79,7 @@ the force density carried by the modes the regularisation touches
 (:meth:`SBT.regularised_share`, relative L2 norm, worst of the rigid and
 deformation fields) is measured, not assumed: 7.9e-4 for the gel helix,
 5.3e-3 at (alpha, r_h) = (0.3, 0.2), 6.4e-2 at (0.2, 0.15) and 0.46 at
-(0.5, 0.06) (r_f = 0.0375). It is small (below 1 %) for moderately coiled,
+(0.5, 0.06) (the gel filament's r_f, ``helixswim.paper.parameters.R_F``). It is small (below 1 %) for moderately coiled,
 moderately curved helices such as the gel's; for tight coils or strong
 curvature (r_f kappa near its 1/3 warning, gaps near 3 r_f) the regularised
 modes carry a large part of the solution, and there the result depends on
@@ -102,7 +102,7 @@ Range of validity (checked on every call)
   a planar arc that closes) or nearly does is rejected with ``ValueError``.
   Below :math:`4r_f` a warning. The 3 r_f limit is a heuristic, not a bound:
   where KRJ loses positive definiteness depends on the shape. Measured (smallest
-  eigenvalue of the Galerkin matrix along helix families at r_f = 0.0375,
+  eigenvalue of the Galerkin matrix along helix families at the gel filament's r_f,
   decreasing alpha): on r_h = 0.1 positivity is lost between gaps of 2.70 and
   2.78 r_f (a margin of about 8 % below the limit); on r_h = 0.2 it holds down
   to 1.56 r_f and is lost by 1.39 r_f (the limit is conservative by a factor
