@@ -79,8 +79,9 @@ the force density carried by the modes the regularisation touches
 (:meth:`SBT.regularised_share`, relative L2 norm, worst of the rigid and
 deformation fields) is measured, not assumed: 7.9e-4 for the gel helix,
 5.3e-3 at (alpha, r_h) = (0.3, 0.2), 6.4e-2 at (0.2, 0.15) and 0.46 at
-(0.5, 0.06) (the gel filament's r_f, ``helixswim.paper.parameters.R_F``). It is small (below 1 %) for moderately coiled,
-moderately curved helices such as the gel's; for tight coils or strong
+(0.5, 0.06) (the gel filament's r_f, ``helixswim.paper.parameters.R_F``).
+It is small (below 1 %) for moderately coiled, moderately curved helices
+such as the gel's; for tight coils or strong
 curvature (r_f kappa near its 1/3 warning, gaps near 3 r_f) the regularised
 modes carry a large part of the solution, and there the result depends on
 the regularisation, i.e. on physics KRJ theory does not resolve.
