@@ -273,18 +273,22 @@ def test_npy_file_at_the_entry_path(store):
     np.testing.assert_array_equal(again["x"], out["x"])
 
 
-def test_threads_writing_one_key_do_not_collide(store):
+def test_threads_asking_for_one_key_compute_it_once(store):
+    """Four threads ask at once: one computes, the others wait for its entry (module notes: Computed once)."""
     import threading
+    import time
 
-    results, errors = [], []
+    calls, results, errors = [], [], []
     barrier = threading.Barrier(4)
 
     def compute():
-        barrier.wait(timeout=10)  # all four compute, then write at once
+        calls.append(threading.get_ident())
+        time.sleep(0.3)  # long enough for the others to be waiting on the lock
         return {"x": np.arange(50_000.0)}
 
     def worker():
         try:
+            barrier.wait(timeout=10)
             results.append(cache.cached_arrays("t", (1,), compute))
         except Exception as exc:  # noqa: BLE001
             errors.append(exc)
@@ -295,8 +299,85 @@ def test_threads_writing_one_key_do_not_collide(store):
     for t in threads:
         t.join()
     assert not errors
+    assert len(calls) == 1
     assert len(results) == 4 and all(np.array_equal(r["x"], np.arange(50_000.0)) for r in results)
     assert len(list(store.glob("t-*.npz"))) == 1 and not list(store.glob(".*tmp*"))
+
+
+def test_concurrent_writers_of_one_key_do_not_collide(store):
+    """Where no lock can be taken, writers of one entry may still meet: their atomic writes do not collide."""
+    import threading
+
+    barrier, errors = threading.Barrier(4), []
+    path = store / "t-0.npz"
+
+    def worker():
+        try:
+            barrier.wait(timeout=10)  # all four write at once
+            cache._write(store, path, {"x": np.arange(50_000.0)})
+        except Exception as exc:  # noqa: BLE001
+            errors.append(exc)
+
+    threads = [threading.Thread(target=worker) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    np.testing.assert_array_equal(cache._read(path)["x"], np.arange(50_000.0))
+    assert not list(store.glob(".*tmp*"))
+
+
+_PROCESS_CALL = """
+import sys, time
+import numpy as np
+from helixswim.tools import cache
+def compute():
+    with open(sys.argv[1], "a") as f:
+        f.write("computed\\n")
+    time.sleep(float(sys.argv[2]))
+    return {"x": np.arange(3.0)}
+print(cache.cached_arrays("t", ("processes",), compute, depends=("helixswim.tools.cache",))["x"].sum())
+"""
+
+
+def _process(store, log, sleep_s):
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "HELIXSWIM_CACHE": str(store)}
+    return subprocess.Popen([sys.executable, "-c", _PROCESS_CALL, str(log), str(sleep_s)], env=env,
+                            stdout=subprocess.PIPE, text=True)
+
+
+def test_processes_asking_for_one_key_compute_it_once(store):
+    log = store / "log.txt"
+    procs = [_process(store, log, 1.0) for _ in range(2)]
+    outs = [p.communicate(timeout=120)[0] for p in procs]
+    assert [p.returncode for p in procs] == [0, 0]
+    assert [float(o) for o in outs] == [3.0, 3.0]
+    assert log.read_text().count("computed") == 1
+    assert len(list(store.glob("t-*.npz"))) == 1
+
+
+def test_a_killed_holder_does_not_block_the_next(store):
+    """The lock dies with its holder: after a writer is killed mid-computation the next one computes."""
+    import time
+
+    log = store / "log.txt"
+    holder = _process(store, log, 600.0)
+    deadline = time.monotonic() + 60
+    while not (log.exists() and "computed" in log.read_text()):
+        assert time.monotonic() < deadline, "the first process never started computing"
+        time.sleep(0.05)
+    holder.kill()
+    holder.wait(timeout=30)
+    nxt = _process(store, log, 0.0)
+    out, _ = nxt.communicate(timeout=120)
+    assert nxt.returncode == 0 and float(out) == 3.0
+    assert log.read_text().count("computed") == 2
+    assert len(list(store.glob("t-*.npz"))) == 1  # stored by the second
 
 
 def test_xdg_cache_home_is_honoured_outside_a_clone(tmp_path, monkeypatch):

@@ -36,11 +36,24 @@ a full disk) is reported with a :class:`CacheWarning` and the computed result
 is returned. Writers use unique temporary names (process id, thread id and a
 random suffix) and an atomic rename, so concurrent writers of one key never
 collide and a reader never sees a half-written file.
+
+Computed once
+-------------
+While an entry is computed its writer holds an exclusive lock on a file beside
+it (``.<name>-<key>.lock``, :func:`fcntl.flock`). Another process or thread
+that asks for the same entry meanwhile waits, then reads what the first one
+stored instead of computing it again (the two test workers and the notebooks
+of ``make test`` ask for the same heavy results at once). The operating system
+releases the lock when its holder exits, however it exits, so a killed writer
+never blocks anyone. Where the lock cannot be taken (no ``fcntl``, a directory
+that cannot be written) the entry is simply computed; a thread that asks again
+for an entry it is itself computing is not made to wait on itself.
 """
 
 from __future__ import annotations
 
 import ast
+import contextlib
 import dataclasses
 import hashlib
 import inspect
@@ -55,6 +68,11 @@ from pathlib import Path
 from typing import Callable
 
 import numpy as np
+
+try:
+    import fcntl
+except ImportError:  # not POSIX: no lock, entries are computed (module notes)
+    fcntl = None
 
 _PKG = Path(__file__).resolve().parent.parent  # the helixswim package
 _PKG_NAME = "helixswim"
@@ -341,17 +359,56 @@ def cached_arrays(name: str, parts, compute: Callable[[], dict[str, np.ndarray]]
     except Uncacheable:
         return compute()  # a part cannot describe itself: never stored, never served
     path = directory / f"{name}-{key}.npz"
-    if path.exists():
+    stored = _stored(path)
+    if stored is not None:
+        return stored
+    with _computing(directory, path):
+        stored = _stored(path)  # stored by another process or thread while this one waited
+        if stored is not None:
+            return stored
+        result = compute()
         try:
-            return _read(path)
-        except (OSError, ValueError, EOFError, KeyError, TypeError, zipfile.BadZipFile) as exc:
-            # truncated or corrupted (e.g. a killed writer on another file system), a .npy or a
-            # directory at the path: say so and recompute, never serve or crash on it
-            warnings.warn(f"cache file {path} is unreadable ({exc!r}); recomputing", CacheWarning, stacklevel=2)
-    result = compute()
-    try:
-        _write(directory, path, result)
-    except (OSError, ValueError, TypeError) as exc:
-        warnings.warn(f"cache {directory} is not writable ({exc!r}); the result of {name} is not stored",
-                      CacheWarning, stacklevel=2)
+            _write(directory, path, result)
+        except (OSError, ValueError, TypeError) as exc:
+            warnings.warn(f"cache {directory} is not writable ({exc!r}); the result of {name} is not stored",
+                          CacheWarning, stacklevel=2)
     return result
+
+
+def _stored(path: Path):
+    """The entry at path, or None if there is none or it is unreadable (with a CacheWarning)."""
+    if not path.exists():
+        return None
+    try:
+        return _read(path)
+    except (OSError, ValueError, EOFError, KeyError, TypeError, zipfile.BadZipFile) as exc:
+        # truncated or corrupted (e.g. a killed writer on another file system), a .npy or a
+        # directory at the path: say so and recompute, never serve or crash on it
+        warnings.warn(f"cache file {path} is unreadable ({exc!r}); recomputing", CacheWarning, stacklevel=3)
+        return None
+
+
+#: the entries this thread is computing now (a nested request for one of them must not wait on itself)
+_HELD = threading.local()
+
+
+@contextlib.contextmanager
+def _computing(directory: Path, path: Path):
+    """Hold the entry's exclusive lock while it is computed (module notes: Computed once)."""
+    held = _HELD.__dict__.setdefault("paths", set())
+    if fcntl is None or path in held:
+        yield
+        return
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        fd = os.open(directory / f".{path.stem}.lock", os.O_CREAT | os.O_RDWR, 0o644)
+    except OSError:  # cannot lock here: compute without (the write will say why it fails)
+        yield
+        return
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        held.add(path)
+        yield
+    finally:
+        held.discard(path)
+        os.close(fd)  # closing the descriptor releases the lock
