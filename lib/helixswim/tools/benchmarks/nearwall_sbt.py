@@ -1,11 +1,17 @@
-"""Benchmarks of the near-wall slender-body drag law: one full solve of the gel helix at two heights."""
+"""Benchmarks of the near-wall slender-body drag law: one full solve of the gel helix at two heights, one lab-frame period."""
 
 from __future__ import annotations
 
+import warnings
+
 from ...geometry import Helix
-from ...models.nearwall_sbt import NearWallSBT
+from ...labframe import swim
+from ...models.nearwall_sbt import NearWallSBT, wall_drag_sbt
+from ...models.sbt import SBTRangeWarning
 from ...paper.parameters import GEL_STROKE as _G
+from ...paper.parameters import R_F
 from ...solver import solve_shape
+from ...strokes import gel_loop
 from . import BenchCase, bench_case
 
 
@@ -31,3 +37,17 @@ def nearwall_sbt_full_solve_h03() -> BenchCase:
 def nearwall_sbt_full_solve_h2() -> BenchCase:
     """The same at h_c = 2, where the image kernel needs no more nodes than the solver."""
     return _case(2.0)
+
+
+@bench_case
+def nearwall_sbt_one_period() -> BenchCase:
+    """One lab-frame period of the gel loop next to the wall (h_c = 0.3) under NearWallSBT, rtol 1e-7."""
+    loop, law = gel_loop(0.0), wall_drag_sbt(R_F)
+
+    def run():
+        with warnings.catch_warnings():  # the range warning is the chapter's business, not the timing's
+            warnings.simplefilter("ignore", SBTRangeWarning)
+            return swim(loop, drag=law, R0=(0.0, 0.3, 0.0), rtol=1e-7, atol=1e-10, n_out=4).nfev
+
+    return BenchCase(name="nearwall_sbt_one_period_h0.3", run=run, meta={"h_c": 0.3, "rtol": 1e-7, "r_f": R_F},
+                     repeats=3)
