@@ -26,8 +26,29 @@ SLOW_FILES = {"test_smallamp.py", "test_symbolic_kinematics.py", "test_claims.py
 SLOW_FIXTURES = {"series", "symbolic_series"}
 
 
+#: files whose tests share one in-process evaluation of the claims registry (module fixture): kept on one
+#: xdist worker, so that a second worker does not evaluate the same claims again (cold: the same studies
+#: computed twice at once, before either has reached the disk cache)
+ONE_WORKER_FILES = {"test_claims.py"}
+
+
 def pytest_configure(config):
     config.addinivalue_line("markers", "slow: sympy derivations, the claims registry, notebooks (make test-fast skips)")
+
+
+@pytest.hookimpl(tryfirst=True, optionalhook=True)  # before xdist's own choice
+def pytest_xdist_make_scheduler(config, log):
+    """`-n 2` scheduling: as xdist's "load" (each test its own unit), except ONE_WORKER_FILES, sent whole."""
+    if config.getvalue("dist") != "load":
+        return None  # an explicit --dist choice wins
+    from xdist.scheduler import LoadScopeScheduling  # lazy: only under xdist
+
+    class _OneWorkerFiles(LoadScopeScheduling):
+        def _split_scope(self, nodeid):
+            path = nodeid.split("::", 1)[0]
+            return path if path.rsplit("/", 1)[-1] in ONE_WORKER_FILES else nodeid
+
+    return _OneWorkerFiles(config, log)
 
 
 def pytest_collection_modifyitems(config, items):

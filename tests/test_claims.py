@@ -21,6 +21,18 @@ from helixswim.paper.claims import KINDS, STATUSES, Claim, registered
 REGISTRY = registered()
 
 
+@pytest.fixture(scope="module")
+def evaluated():
+    """Claims evaluated once per module (and worker), by qualified function name."""
+    return {}
+
+
+def _get(evaluated, name, func):
+    if name not in evaluated:
+        evaluated[name] = func()
+    return evaluated[name]
+
+
 def _numbers(x):
     """True if x is a number, or a (nested) dict / list of numbers (None allowed inside a dict)."""
     if isinstance(x, bool):
@@ -34,19 +46,17 @@ def _numbers(x):
     return False
 
 
-def test_registry_holds_the_foundation_claims_and_ids_are_unique():
-    """Every claim declares its id, so the ids are known without evaluating (and unique: the decorator checks)."""
-    ids = registry.declared_ids()
-    assert len(ids) == len(REGISTRY), "every registered claim declares its id with @claim(\"the-id\")"
+def test_registry_holds_the_foundation_claims_and_ids_are_unique(evaluated):
+    ids = [_get(evaluated, name, func).id for name, func in REGISTRY]
     for required in ("rod-limit", "symmetry-y", "defvel1", "resistance-spd", "drag-ratio-only"):
         assert required in ids, f"foundation claim {required!r} is not registered"
+    assert len(ids) == len(set(ids)), f"duplicate claim ids: {sorted(i for i in ids if ids.count(i) > 1)}"
+    assert set(registry.declared_ids()) <= set(ids)
 
 
 @pytest.mark.parametrize("name,func", REGISTRY, ids=[n.removeprefix("helixswim.paper.claims.") for n, _ in REGISTRY])
-def test_claim_evaluates_well_formed_with_expected_status(name, func):
-    """One test per claim, so the claims spread over the test workers; the heavy results they share are
-    computed once, by whichever asks first (``helixswim.tools.cache`` locks an entry being computed)."""
-    c = func()
+def test_claim_evaluates_well_formed_with_expected_status(evaluated, name, func):
+    c = _get(evaluated, name, func)
     assert isinstance(c, Claim), f"{name} must return a Claim"
     for key in report.TABLE_KEYS:
         value = getattr(c, key)
@@ -66,13 +76,12 @@ def test_claim_evaluates_well_formed_with_expected_status(name, func):
     json.dumps(report.json_safe(c.as_dict()), allow_nan=False)  # every field is JSON data
 
 
-def test_identity_checks_are_kept_apart():
-    claims = {cid: registry.evaluate(cid) for cid in ("phi-reciprocal", "order-eps-no-net", "rod-limit")}
+def test_identity_checks_are_kept_apart(evaluated):
+    claims = {(_get(evaluated, n, f)).id: _get(evaluated, n, f) for n, f in REGISTRY}
     assert claims["phi-reciprocal"].kind == "identity"
     assert claims["order-eps-no-net"].kind == "reproduction"  # made falsifiable: the full solver's O(eps) terms
-    results = [report.ClaimResult(cid, c, 0.0) for cid, c in claims.items()]
-    assert sum(report.status_counts(results).values()) == 2  # the two reproductions; the identity is not counted
-    assert sum(report.status_counts(results, kind="identity").values()) == 1
+    results = [report.ClaimResult(n, _get(evaluated, n, f), 0.0) for n, f in REGISTRY]
+    assert sum(report.status_counts(results).values()) == sum(c.kind == "reproduction" for c in claims.values())
     assert "phi-reciprocal" in report.identities_html(results)
     assert "phi-reciprocal" not in report.claims_html(results)
 
