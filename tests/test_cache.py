@@ -273,6 +273,17 @@ def test_npy_file_at_the_entry_path(store):
     np.testing.assert_array_equal(again["x"], out["x"])
 
 
+def _in_threads(worker, n):
+    """Run worker in n threads at once and wait for all of them."""
+    import threading
+
+    threads = [threading.Thread(target=worker) for _ in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+
+
 def test_threads_asking_for_one_key_compute_it_once(store):
     """Four threads ask at once: one computes, the others wait for its entry (module notes: Computed once)."""
     import threading
@@ -293,11 +304,7 @@ def test_threads_asking_for_one_key_compute_it_once(store):
         except Exception as exc:  # noqa: BLE001
             errors.append(exc)
 
-    threads = [threading.Thread(target=worker) for _ in range(4)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    _in_threads(worker, 4)
     assert not errors
     assert len(calls) == 1
     assert len(results) == 4 and all(np.array_equal(r["x"], np.arange(50_000.0)) for r in results)
@@ -318,11 +325,7 @@ def test_concurrent_writers_of_one_key_do_not_collide(store):
         except Exception as exc:  # noqa: BLE001
             errors.append(exc)
 
-    threads = [threading.Thread(target=worker) for _ in range(4)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    _in_threads(worker, 4)
     assert not errors
     np.testing.assert_array_equal(cache._read(path)["x"], np.arange(50_000.0))
     assert not list(store.glob(".*tmp*"))
