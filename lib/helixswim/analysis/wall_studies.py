@@ -252,7 +252,12 @@ def lowest_heights(loop, t, R, Q, *, shape=Helix):
     return out
 
 
-def sediment_on_wall(*, Ar: float = P.QUOTED_ARCHIMEDES, phi: float = P.GEL_PHASE, h_c: float = 0.26,
+#: initial centre height of the settling runs: the lowest point of the centreline starts a few r_f above the
+#: wall's soft repulsion
+SETTLING_START_HEIGHT = 0.26
+
+
+def sediment_on_wall(*, Ar: float = P.QUOTED_ARCHIMEDES, phi: float = P.GEL_PHASE, h_c: float = SETTLING_START_HEIGHT,
                      Omega_i: float = P.OFFAXIS_OMEGA_I, Phi_i: float = 0.0, n_periods: int = 60,
                      r_f: float = P.R_F, rtol: float = 1e-6, n_out: int = 8, deform: bool = True):
     r"""The deforming gel helix under its weight, settling onto the bottom wall (NearWallSBT + repulsion; cached).

@@ -15,7 +15,8 @@ import numpy as np
 
 from ...analysis.sbt_optimal import GAP_C, sbt_optima
 from ...analysis.symmetry_studies import nearwall_displacements, offaxis_trajectory
-from ...analysis.wall_studies import WALL_HEIGHTS, motion_summary, nearwall_sweep_sbt, offaxis_sbt, sbt_min_height
+from ...analysis.wall_studies import (WALL_HEIGHTS, late_rates, motion_summary, nearwall_sweep_sbt, offaxis_sbt,
+                                      sbt_min_height, sediment_on_wall)
 from ...strokes import gel_loop, net_displacement
 from .. import parameters as PP
 from . import Claim, claim
@@ -241,4 +242,47 @@ def sbt_rft_optimum_transfer() -> Claim:
         value=frac,
         unit="",
         extra={"exploratory": frac_explored, "replicate_seed": REPLICATE_SEED},
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# The experiment's own case: the heavy, deforming helix on the bottom wall (chapter 6)
+# ---------------------------------------------------------------------------------------------
+
+#: the start the settling verdict is taken from. Chapter 6 shows the run that starts lying on the side as in
+#: Fig. 7 (Omega_i = pi/2); that run had been seen before this claim was written, so the verdict comes from
+#: another start, Omega_i = pi/4, first run after this claim and its threshold were committed
+SETTLING_REPLICATE_OMEGA_I = np.pi / 4
+#: symmetry breaking is "sustained" if, over the last eight periods, the rotations the free helix cannot make
+#: (roll about its own axis, change of its tilt to the wall) reach at least this fraction of the one it can
+#: (about its symmetry axis); a tenth, so that the slow end of a settling transient does not count
+SUSTAINED_MIN = 0.1
+
+
+@claim("settling-breaks-symmetry")
+def settling_breaks_symmetry() -> Claim:
+    """Beyond the paper: does the weight, next to the wall, keep the gel helix rotating in the excluded ways?"""
+    late = late_rates(sediment_on_wall(Omega_i=SETTLING_REPLICATE_OMEGA_I))
+    excluded = max(abs(late["Omega"]), abs(late["Phi"]))
+    ratio = excluded / abs(late["theta"])
+    return Claim(
+        id="settling-breaks-symmetry",
+        source="sect. 6 (gravity as a source of the experiment's rotations; beyond the paper: weight and wall together)",
+        paper=("gravity makes motion in every direction and so could produce the rotations that break the helix's "
+               "symmetry in the experiment"),
+        computed=(f"gel helix settling on the bottom wall under its weight (Ar = {PP.QUOTED_ARCHIMEDES:g}, "
+                  "NearWallSBT, soft repulsion), started at Omega_i = pi/4: over the last eight periods roll "
+                  f"{late['Omega']:.2g} and tilt {late['Phi']:.2g} rad per period against {late['theta']:.2g} about "
+                  f"the wall normal, a ratio of {ratio:.2g}"),
+        tolerance_reason=(f"'sustained' read as the excluded rotations (roll, tilt) reaching at least "
+                          f"{SUSTAINED_MIN:g} of the allowed one (about the symmetry axis) over the last eight "
+                          "periods; the verdict comes from a start (Omega_i = pi/4) first run after this threshold "
+                          "was committed, since chapter 6's own run (pi/2) had been seen"),
+        tolerance=SUSTAINED_MIN,
+        status="holds" if ratio >= SUSTAINED_MIN else "differs",
+        expected_status="differs",
+        beyond_paper=True,
+        value={"ratio": float(ratio), "roll": late["Omega"], "tilt": late["Phi"], "theta": late["theta"]},
+        unit="",
+        extra={"Omega_i": SETTLING_REPLICATE_OMEGA_I, "h": late["h"], "h_min": late["h_min"]},
     )
