@@ -7,10 +7,9 @@ import numpy as np
 from ...analysis.motility import area_integral, domain_integral, map_on_log_grid, rectangle_integral
 from ...analysis.optimal import multistart
 from ...drag import RFT
-from ...solver import connection
 from ...strokes import gel_loop, net_displacement
 from .. import parameters as PP
-from ..printed.appendix import appendix_check_grid, appendix_connection_mp
+from ..printed.appendix import appendix_check_grid, appendix_row_errors
 from . import Claim, claim
 
 
@@ -19,19 +18,10 @@ OPT_RANDOM_STARTS = 7
 OPT_SEED = 0
 
 
-def _appendix_grid():
-    a, r = appendix_check_grid()
-    num = connection(a, r)
-    printed = appendix_connection_mp(a, r)
-    scale = np.max(np.abs(num), axis=-1, keepdims=True)
-    return num, printed, scale
-
-
 @claim("appendix-translation")
 def appendix_translation_row() -> Claim:
     """The appendix's M^{Y,r}, M^{Y,alpha} equal the numerical connection."""
-    num, printed, scale = _appendix_grid()
-    err = float(np.max(np.abs(printed[..., 0, :] - num[..., 0, :]) / scale[..., 0, :]))
+    err, _ = appendix_row_errors(*appendix_check_grid())
     tol = 1e-8
     return Claim(
         id="appendix-translation",
@@ -50,9 +40,9 @@ def appendix_translation_row() -> Claim:
 @claim("appendix-rotation-sign")
 def appendix_rotation_sign() -> Claim:
     """The appendix's rotation row has the opposite sign of the paper's own theta convention."""
-    num, printed, scale = _appendix_grid()
-    flipped = float(np.max(np.abs(-printed[..., 1, :] - num[..., 1, :]) / scale[..., 1, :]))
-    as_printed = float(np.max(np.abs(printed[..., 1, :] - num[..., 1, :]) / scale[..., 1, :]))
+    grid = appendix_check_grid()
+    flipped = appendix_row_errors(*grid)[1]
+    as_printed = appendix_row_errors(*grid, flip_rotation=False)[1]
     ok = flipped < 1e-8 and as_printed > 1.0
     return Claim(
         id="appendix-rotation-sign",
