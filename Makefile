@@ -9,19 +9,26 @@ STAMP := $(VENV)/.installed
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 
+# the pins are installed by uv (pinned here), which fetches and unpacks wheels in parallel:
+# about 10 s on a fresh machine where pip took about 40 s (README, "Installing")
+UV := uv==0.13.15
 $(STAMP): requirements.txt pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -r requirements.txt
+	$(BIN)/python -m pip install --quiet $(UV)
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt
 	touch $(STAMP)
+
+# two xdist workers on two cores: one BLAS thread each (OpenBLAS's own threads on
+# small matrices only contend with the other worker; measured in the README)
+ONE_BLAS := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 
 ## make test: unit and property tests, and every notebook through nbmake, in one pytest run
 ## (the browser tests need the built book: `make browser-test`, after `make book`)
 test: $(STAMP)
-	$(BIN)/python -m pytest -n 2 -m "not browser" tests $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort) --nbmake --nbmake-timeout=600
+	$(ONE_BLAS) $(BIN)/python -m pytest -n 2 -m "not browser" tests $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort) --nbmake --nbmake-timeout=600
 
 ## make test-fast: the edit loop -- everything but the slow tests (sympy, claims registry, notebooks)
 test-fast: $(STAMP)
-	$(BIN)/python -m pytest -n 2 -m "not browser and not slow" tests
+	$(ONE_BLAS) $(BIN)/python -m pytest -n 2 -m "not browser and not slow" tests
 
 ## make book: build the HTML book into _build/html, executing every notebook; warnings fail
 book: $(STAMP) vendor

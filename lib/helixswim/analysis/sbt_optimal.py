@@ -103,8 +103,10 @@ def helix_gap(alpha, rh, *, n_scan: int = 96):
         return out
     a_, k_, r_, lo_ = a[has], k[has], r[has], lo[has]
 
+    c4, hk = 4 * r_ ** 2, 0.5 * k_  # the factors of d2, formed once (the same rounding as inline)
+
     def d2(delta):
-        return (a_ * delta) ** 2 + 4 * r_ ** 2 * np.sin(0.5 * k_ * delta) ** 2
+        return (a_ * delta) ** 2 + c4 * np.sin(hk * delta) ** 2
 
     grid = lo_[None] + (2.0 - lo_)[None] * np.linspace(0, 1, n_scan)[:, None]
     vals = d2(grid)
@@ -114,7 +116,8 @@ def helix_gap(alpha, rh, *, n_scan: int = 96):
     g = 0.5 * (np.sqrt(5) - 1)
     for _ in range(30):  # golden section (bracket shrinks by 0.618^30 ~ 5e-7) on the bracketing pair of scan cells
         x1, x2 = right - g * (right - left), left + g * (right - left)
-        smaller = d2(x1) < d2(x2)
+        v = d2(np.stack([x1, x2]))  # both probes in one pass
+        smaller = v[0] < v[1]
         right, left = np.where(smaller, x2, right), np.where(smaller, left, x1)
     best = np.minimum(d2(0.5 * (left + right)), vals.min(axis=0))
     out[has] = np.sqrt(best)
@@ -255,11 +258,14 @@ def _gap_inequality(c, r_f, n):
         rh, al, b = _loop_samples(p, n)
         al_c, rh_c = np.clip(al, 1e-6, 1 - 1e-6), np.maximum(rh, 1e-6)
         cap = 10.0  # an infinite gap (less than a turn) is capped: smooth enough, and always feasible
-        d = np.minimum(helix_gap(al_c, rh_c), cap)
         h_a, h_r = 1e-6, 1e-6 * rh_c
-        d_a = (np.minimum(helix_gap(np.clip(al_c + h_a, 1e-6, 1 - 1e-6), rh_c), cap)
-               - np.minimum(helix_gap(np.clip(al_c - h_a, 1e-6, 1 - 1e-6), rh_c), cap)) / (2 * h_a)
-        d_r = (np.minimum(helix_gap(al_c, rh_c + h_r), cap) - np.minimum(helix_gap(al_c, rh_c - h_r), cap)) / (2 * h_r)
+        # the gap and its four central-difference neighbours in one call (helix_gap is elementwise)
+        a_up, a_dn = np.clip(al_c + h_a, 1e-6, 1 - 1e-6), np.clip(al_c - h_a, 1e-6, 1 - 1e-6)
+        gaps = helix_gap(np.concatenate([al_c, a_up, a_dn, al_c, al_c]),
+                         np.concatenate([rh_c, rh_c, rh_c, rh_c + h_r, rh_c - h_r]))
+        d, up_a, dn_a, up_r, dn_r = np.minimum(gaps, cap).reshape(5, -1)
+        d_a = (up_a - dn_a) / (2 * h_a)
+        d_r = (up_r - dn_r) / (2 * h_r)
         s = c * r_f
         zero = np.zeros_like(b)
         g = np.concatenate([d / s - 1, rh - RH_LO, RH_HI - rh])
