@@ -628,17 +628,16 @@ class NearWallSBT(DragLaw):
         R, c0, c1, c2, d, e = _image_parts(pos, pos, n, hgt, hgt)
         batch = c0.shape[:-2]
         dtype = np.result_type(c0, n)
-        g = np.empty(batch + (3, n_modes, 3, n_modes), dtype=dtype)
-        pwt = pw.T
-        nn = n[..., :, None, None]
-        for i in range(3):
-            for j in range(3):
-                w = c1 * R[..., i, :, :] * R[..., j, :, :] + c2 * nn[..., i, :, :] * R[..., j, :, :] \
-                    - d * R[..., i, :, :] * nn[..., j, :, :] + e * nn[..., i, :, :] * nn[..., j, :, :]
-                if i == j:
-                    w = w + c0
-                g[..., i, :, j, :] = pwt @ w @ pw  # sum_pq w_p w_q P_m(s_p) W_ij P_n(s_q)
-        g = g.reshape(batch + (3 * n_modes, 3 * n_modes))
+        # all nine components W_ij at once, B + (3, 3, P, Q), each term in the order of the
+        # formula (module notes), then sum_pq w_p w_q P_m(s_p) W_ij P_n(s_q) in one matmul
+        c0, c1, c2, d, e = (a[..., None, None, :, :] for a in (c0, c1, c2, d, e))
+        ri, rj = R[..., :, None, :, :], R[..., None, :, :, :]
+        ni, nj = n[..., :, None, None, None], n[..., None, :, None, None]
+        w = c1 * ri * rj + c2 * ni * rj - d * ri * nj + e * ni * nj
+        diag = np.arange(3)
+        w[..., diag, diag, :, :] += c0[..., 0, :, :]
+        g = pw.T @ w.astype(dtype, copy=False) @ pw  # B + (3, 3, n, n)
+        g = np.swapaxes(g, -3, -2).reshape(batch + (3 * n_modes, 3 * n_modes))
         return 0.5 * (g + np.swapaxes(g, -1, -2))
 
     def _h_min(self, samples):
