@@ -362,7 +362,15 @@ def sbt_optima(*, c: float = GAP_C, r_f: float = R_F, n_random: int = 7, seed: i
     def compute():
         fields = sbt_fields(r_f=r_f)
         m_gel = stroke_measures(gel, n=n, fields=fields)
-        out = {"gel": exact_measures(gel, r_f=r_f, n=n, work=True)}
+        seen = {}  # exact measures by loop: the dY and dtheta cases start from the same loops
+
+        def exact(p):
+            key = np.asarray(p, float).tobytes()
+            if key not in seen:
+                seen[key] = exact_measures(p, r_f=r_f, n=n, work=True)
+            return seen[key]
+
+        out = {"gel": exact(gel)}
         ineq = _gap_inequality(c, r_f, n)
         for constraint in ("perimeter", "work"):
             level = m_gel["perimeter" if constraint == "perimeter" else "work_length"]
@@ -373,7 +381,7 @@ def sbt_optima(*, c: float = GAP_C, r_f: float = R_F, n_random: int = 7, seed: i
                 case = f"{target}-{constraint}"
                 params, sur, ex, sx, gaps = [], [], [], [], []
                 for i, p0 in enumerate(starts):
-                    sx.append(exact_measures(p0, r_f=r_f, n=n, work=True))
+                    sx.append(exact(p0))
                     try:
                         opt = optimise_stroke(p0, target=target, constraint=constraint, level=level, n=n,
                                               maxiter=maxiter, scale=abs(m_gel[target]), keep_best=True,
