@@ -1,5 +1,7 @@
 """Shared fixtures and hypothesis settings for the helixswim tests."""
 
+import os
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, settings
@@ -59,3 +61,32 @@ def pytest_collection_modifyitems(config, items):
         if (name in SLOW_FILES or name.endswith(".ipynb") or fixtures & SLOW_FIXTURES
                 or "symbolic" in item.name):
             item.add_marker(pytest.mark.slow)
+
+
+# --------------------------------------------------------------------------
+# the process environment: no test may leave a change behind
+# --------------------------------------------------------------------------
+@pytest.fixture(autouse=True)
+def environment_unchanged():
+    """Fail a test that leaves ``os.environ`` changed (and put it back, so later tests are unaffected).
+
+    Every notebook kernel and subprocess a later test starts inherits the variables. The case that
+    made this guard: distributed's Nanny writes its ``pre-spawn-environ`` (``MALLOC_TRIM_THRESHOLD_=65536``,
+    ``PYTHONHASHSEED``, ``DASK_PARENT``) into the parent's ``os.environ`` and leaves it there; with the
+    malloc setting every later kernel ran its large numpy temporaries through mmap and page faults,
+    and chapter 5 took about 80 s in the suite instead of about 35 s. ``monkeypatch.setenv`` is
+    undone before this check runs (autouse fixtures are set up first, torn down last).
+    """
+    before = dict(os.environ)
+    yield
+    after = dict(os.environ)
+    # pytest's own PYTEST_CURRENT_TEST changes with every phase of every test
+    changed = sorted(k for k in before.keys() | after.keys()
+                     if before.get(k) != after.get(k) and k != "PYTEST_CURRENT_TEST")
+    if changed:
+        for k in changed:
+            if k in before:
+                os.environ[k] = before[k]
+            else:
+                del os.environ[k]
+        pytest.fail(f"the test left os.environ changed: {changed} (restored)", pytrace=False)

@@ -79,8 +79,9 @@ def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache, tmp_p
     phis = np.linspace(0, 2 * np.pi, 4, endpoint=False)
     serial_scan = phase.phase_scan(phis, drag=hs.RFT())
     serial_opt = _multistart_with_one_blas_thread(tmp_path)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                                  silence_logs=40) as cluster, distributed.Client(cluster) as client:
+    with parallel.environ_restored(), distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+            silence_logs=40) as cluster, distributed.Client(cluster) as client:
         ex = client.get_executor()
         remote_map = motility.circulation_map(law, rh_edges=RH_EDGES, alpha_edges=ALPHA_EDGES, executor=ex)
         remote_scan = phase.phase_scan(phis, drag=hs.RFT(), executor=ex)
@@ -110,3 +111,13 @@ def test_sweeps_on_threads_give_the_serial_result_bit_for_bit(no_cache):
         for key in a:
             np.testing.assert_array_equal(a[key], b[key], err_msg=key)
     assert np.all(np.abs(serial["dY"]) > 0) and conv_serial["err_connection"].shape == (2, 2)
+
+
+def test_environ_restored_undoes_what_a_cluster_start_writes(monkeypatch):
+    """distributed's Nanny writes its pre-spawn environment into os.environ; the context puts it back."""
+    monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_", raising=False)
+    monkeypatch.setenv("HELIXSWIM_PARALLEL_PROBE", "kept")
+    with parallel.environ_restored():
+        os.environ.update({"MALLOC_TRIM_THRESHOLD_": "65536", "HELIXSWIM_PARALLEL_PROBE": "changed"})
+    assert "MALLOC_TRIM_THRESHOLD_" not in os.environ
+    assert os.environ["HELIXSWIM_PARALLEL_PROBE"] == "kept"

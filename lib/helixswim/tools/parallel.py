@@ -18,12 +18,14 @@ functions, :func:`functools.partial` of them, picklable drag laws).
 
 from __future__ import annotations
 
+import os
 from concurrent.futures import Executor
+from contextlib import contextmanager
 from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-__all__ = ["chunks", "map_pieces", "map_array_chunks"]
+__all__ = ["chunks", "map_pieces", "map_array_chunks", "environ_restored"]
 
 #: configurations per chunk of a grid: large enough that a chunk amortises
 #: the solver's vectorisation, small enough that a 512 x 512 grid gives work to
@@ -85,3 +87,25 @@ class _Star:
 
     def __call__(self, args):
         return self.func(*args)
+
+
+@contextmanager
+def environ_restored():
+    """Put ``os.environ`` back as it was on leaving the block.
+
+    Starting a ``distributed.LocalCluster`` of worker processes inside the block
+    is the use: distributed's Nanny writes its ``distributed.nanny.pre-spawn-environ``
+    (by default ``MALLOC_TRIM_THRESHOLD_=65536``, and ``PYTHONHASHSEED``,
+    ``DASK_PARENT``) into the parent's own ``os.environ`` before it spawns a
+    worker, and leaves it there. Every process started later inherits it: a
+    Jupyter kernel launched afterwards from the same process then sends its
+    large numpy temporaries through mmap and page faults, measured here at about
+    twice the run time of chapter 5. The workers already running keep the
+    variables they were started with.
+    """
+    saved = dict(os.environ)
+    try:
+        yield
+    finally:
+        os.environ.clear()
+        os.environ.update(saved)

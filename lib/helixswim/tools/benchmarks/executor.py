@@ -14,6 +14,7 @@ import numpy as np
 
 from ...analysis.motility import circulation_map
 from ...models.sbt import SBT
+from ..parallel import environ_restored
 from . import BenchCase, bench_case
 
 RH_EDGES = np.geomspace(0.05, 5.0, 33)
@@ -47,8 +48,9 @@ def sbt_map_32_local_cluster() -> BenchCase:
     """The same map on a LocalCluster of two worker processes (start-up not timed)."""
     import distributed  # lazy: the cluster engine is only needed for this case
 
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                                       silence_logs=40)
+    with environ_restored():  # the Nanny's pre-spawn variables stay out of this process's environment
+        cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                           dashboard_address=None, silence_logs=40)
     client = distributed.Client(cluster)
     executor = client.get_executor()
     _map(executor)  # warm the workers (imports, Gauss rules)
