@@ -53,6 +53,23 @@ def pytest_xdist_make_scheduler(config, log):
     return _OneWorkerFiles(config, log)
 
 
+#: the longest units of a cold `make test` (measured with --durations on this 2-core machine: the claims
+#: registry about 110 s, chapter 5 about 45 s, the settling run about 37 s, chapter 6 about 27 s, the SBT
+#: optima about 15 s), dispatched first so that the two xdist workers share them and the many short tests
+#: fill in behind (longest first); a scheduling order only, every test still runs
+LONGEST_FIRST = ("tests/test_claims.py", "book/ch5_beyond_rft.ipynb",
+                 "tests/test_wall_studies.py::test_settling_swimmer_stays_inside_the_laws_range",
+                 "book/ch6_wall_sbt.ipynb", "tests/test_sbt_optimal.py", "book/ch4_symmetry_breaking.ipynb",
+                 "book/explore.ipynb")
+
+
+def _dispatch_rank(item):
+    for rank, prefix in enumerate(LONGEST_FIRST):
+        if item.nodeid.startswith(prefix):
+            return rank
+    return len(LONGEST_FIRST)
+
+
 def pytest_collection_modifyitems(config, items):
     for item in items:
         path = getattr(item, "path", None)
@@ -61,6 +78,7 @@ def pytest_collection_modifyitems(config, items):
         if (name in SLOW_FILES or name.endswith(".ipynb") or fixtures & SLOW_FIXTURES
                 or "symbolic" in item.name):
             item.add_marker(pytest.mark.slow)
+    items.sort(key=_dispatch_rank)  # stable: the order within each rank is the collection order
 
 
 # --------------------------------------------------------------------------
