@@ -25,12 +25,22 @@ from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-__all__ = ["chunks", "map_pieces", "map_array_chunks", "environ_restored"]
+__all__ = ["chunks", "map_pieces", "map_array_chunks", "environ_restored", "DASK_WORKER_CONFIG"]
 
 #: configurations per chunk of a grid: large enough that a chunk amortises
 #: the solver's vectorisation, small enough that a 512 x 512 grid gives work to
 #: a few dozen workers
 CHUNK = 4096
+
+
+#: dask configuration for worker processes that run helixswim's numpy work: distributed's Nanny
+#: starts each worker with ``MALLOC_TRIM_THRESHOLD_=65536`` by default (to hand freed memory back
+#: to the system), which sends every large numpy temporary through mmap and page faults; measured
+#: here, a 32 x 32-cell SBT map took 5.6, 5.5 and 4.7 s on a two-process LocalCluster with the
+#: default and 2.0, 2.3 and 2.0 s with this setting (serially, in-process: 2.0 s). Use it as
+#: ``with dask.config.set(DASK_WORKER_CONFIG): LocalCluster(...)``, or put the same key in the
+#: cluster's own dask configuration.
+DASK_WORKER_CONFIG = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
 
 
 def chunks(size: int, chunk: int = CHUNK) -> list[slice]:
