@@ -10,11 +10,13 @@ $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 
 # the pins are installed by uv (pinned here), which fetches and unpacks wheels in parallel:
-# about 10 s on a fresh machine where pip took about 40 s (README, "Installing")
+# about 20 s on a fresh machine where pip took about 40 s (README, "The two commands").
+# --compile-bytecode writes the .pyc files once, as pip does: this machine sets
+# PYTHONDONTWRITEBYTECODE=1, so without them every kernel and worker compiles its imports again
 UV := uv==0.13.15
 $(STAMP): requirements.txt pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet $(UV)
-	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt
+	$(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python -r requirements.txt
 	touch $(STAMP)
 
 # two xdist workers on two cores: one BLAS thread each (OpenBLAS's own threads on
