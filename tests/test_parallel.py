@@ -79,11 +79,7 @@ def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache, tmp_p
     phis = np.linspace(0, 2 * np.pi, 4, endpoint=False)
     serial_scan = phase.phase_scan(phis, drag=hs.RFT())
     serial_opt = _multistart_with_one_blas_thread(tmp_path)
-    import dask
-
-    with dask.config.set(parallel.DASK_WORKER_CONFIG), parallel.environ_restored(), distributed.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-            silence_logs=40) as cluster, distributed.Client(cluster) as client:
+    with parallel.local_cluster(2) as cluster, distributed.Client(cluster) as client:
         # the workers start without dask's default malloc trim threshold (parallel.DASK_WORKER_CONFIG)
         assert set(client.run(lambda: os.environ.get("MALLOC_TRIM_THRESHOLD_")).values()) == {None}
         ex = client.get_executor()

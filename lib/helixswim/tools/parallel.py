@@ -11,7 +11,7 @@ problem size alone) and the serial path evaluates exactly those chunks in
 order, so the result does not depend on where it ran: serial, threads,
 processes and a cluster give bit-for-bit identical arrays.
 
-This module is a leaf: it imports nothing from :mod:`helixswim`, so every layer
+This module is a leaf: it imports nothing from ``helixswim``, so every layer
 may use it. Functions sent to an executor must be picklable (module-level
 functions, :func:`functools.partial` of them, picklable drag laws).
 """
@@ -25,7 +25,7 @@ from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-__all__ = ["chunks", "map_pieces", "map_array_chunks", "environ_restored", "DASK_WORKER_CONFIG"]
+__all__ = ["chunks", "map_pieces", "map_array_chunks", "local_cluster", "environ_restored", "DASK_WORKER_CONFIG"]
 
 #: configurations per chunk of a grid: large enough that a chunk amortises
 #: the solver's vectorisation, small enough that a 512 x 512 grid gives work to
@@ -37,9 +37,8 @@ CHUNK = 4096
 #: starts each worker with ``MALLOC_TRIM_THRESHOLD_=65536`` by default (to hand freed memory back
 #: to the system), which sends every large numpy temporary through mmap and page faults; measured
 #: here, a 32 x 32-cell SBT map took 5.6, 5.5 and 4.7 s on a two-process LocalCluster with the
-#: default and 2.0, 2.3 and 2.0 s with this setting (serially, in-process: 2.0 s). Use it as
-#: ``with dask.config.set(DASK_WORKER_CONFIG): LocalCluster(...)``, or put the same key in the
-#: cluster's own dask configuration.
+#: default and 2.0, 2.3 and 2.0 s with this setting (serially, in-process: 2.0 s).
+#: :func:`local_cluster` applies it; for another cluster put the same key in its dask configuration.
 DASK_WORKER_CONFIG = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
 
 
@@ -119,3 +118,33 @@ def environ_restored():
     finally:
         os.environ.clear()
         os.environ.update(saved)
+
+
+def local_cluster(n_workers: int = 2, **kwargs):
+    """A ``distributed.LocalCluster`` of single-threaded worker processes, set up for helixswim's work.
+
+    The workers start with :data:`DASK_WORKER_CONFIG`, and the cluster is started
+    inside :func:`environ_restored`, so this process's own environment is left as
+    it was. Use ``distributed.Client(local_cluster()).get_executor()`` as the
+    ``executor=`` of a study.
+
+    Parameters
+    ----------
+    n_workers : int
+        Worker processes.
+    **kwargs
+        Passed on to ``LocalCluster`` (defaults: ``threads_per_worker=1``,
+        ``processes=True``, ``dashboard_address=None``, ``silence_logs=40``).
+
+    Notes
+    -----
+    The settings apply to the workers started here; a worker the Nanny restarts
+    later is started outside them.
+    """
+    import dask  # lazy: the cluster engine is optional and heavy to import
+    import distributed  # lazy: as dask, above
+
+    opts = dict(threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40)
+    opts.update(kwargs)
+    with dask.config.set(DASK_WORKER_CONFIG), environ_restored():
+        return distributed.LocalCluster(n_workers=n_workers, **opts)

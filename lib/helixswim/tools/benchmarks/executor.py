@@ -14,7 +14,7 @@ import numpy as np
 
 from ...analysis.motility import circulation_map
 from ...models.sbt import SBT
-from ..parallel import DASK_WORKER_CONFIG, environ_restored
+from ..parallel import local_cluster
 from . import BenchCase, bench_case
 
 RH_EDGES = np.geomspace(0.05, 5.0, 33)
@@ -46,15 +46,9 @@ def sbt_map_32_serial() -> BenchCase:
 @bench_case
 def sbt_map_32_local_cluster() -> BenchCase:
     """The same map on a LocalCluster of two worker processes (start-up not timed)."""
-    import dask  # lazy: the cluster engine is only needed for this case
-    import distributed  # lazy: with dask, above
+    import distributed  # lazy: the cluster engine is only needed for this case
 
-    # the workers without dask's default malloc trim threshold (DASK_WORKER_CONFIG); the Nanny's
-    # pre-spawn variables stay out of this process's environment
-    with dask.config.set(DASK_WORKER_CONFIG), environ_restored():
-        cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                           dashboard_address=None, silence_logs=40)
-    client = distributed.Client(cluster)
+    client = distributed.Client(local_cluster(2))
     executor = client.get_executor()
     _map(executor)  # warm the workers (imports, Gauss rules)
     return BenchCase(name="sbt_map_32_local_cluster", run=lambda: _map(executor),
