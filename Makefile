@@ -10,13 +10,16 @@ $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 
 # the pins are installed by uv (pinned here), which fetches and unpacks wheels in parallel:
-# about 20 s on a fresh machine where pip took about 40 s (README, "The two commands").
-# --compile-bytecode writes the .pyc files once, as pip does: this machine sets
-# PYTHONDONTWRITEBYTECODE=1, so without them every kernel and worker compiles its imports again
+# about 10 s on a fresh machine where pip took about 40 s (README, "The two commands").
+# Bytecode: this machine sets PYTHONDONTWRITEBYTECODE=1, so no .pyc would ever be written and
+# every kernel and worker would compile its imports again (4.7 s against 1.5 s per process).
+# Unexported here, Python writes each .pyc the first time a module is imported: 4 s once, against
+# 9 to 11 s for compiling all of site-packages up front (uv's --compile-bytecode), most of it never imported
+unexport PYTHONDONTWRITEBYTECODE
 UV := uv==0.13.15
 $(STAMP): requirements.txt pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet $(UV)
-	$(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python -r requirements.txt
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt
 	touch $(STAMP)
 
 # two xdist workers on two cores: one BLAS thread each (OpenBLAS's own threads on

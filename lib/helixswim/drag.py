@@ -36,7 +36,7 @@ from .quadrature import (
     weights_matmul,
 )
 
-__all__ = ["DragLaw", "RFT", "RangeWarning"]
+__all__ = ["DragLaw", "RFT", "RangeWarning", "forces_with_density"]
 
 
 class RangeWarning(UserWarning):
@@ -95,13 +95,8 @@ class DragLaw(ABC):
         D : ndarray or None, B + (6, m)
             (F, L) of each deformation field with the body otherwise still.
         """
-        u = rigid_fields(samples.r)
-        if fields is not None:
-            u = np.concatenate([u, fields], axis=-3)
-        q = integrate_moments(samples, self.force_density(samples, u))
-        if type(self).couple_density is not DragLaw.couple_density:
-            q = _add_couple_torque(self, samples, q)
-        return q[..., :6], (q[..., 6:] if fields is not None else None)
+        res, dfm, _ = _generic_forces(self, samples, fields)
+        return res, dfm
 
     # -- optional couple density (rotlet) ----------------------------------
     def couple_density(self, samples, omega_axial: np.ndarray) -> np.ndarray:
@@ -259,6 +254,50 @@ class RFT(DragLaw):
 
     def __repr__(self):
         return f"RFT(ratio={self.ratio:g}, zeta_par={self.zeta_par:g})"
+
+
+def _generic_forces(law, samples, fields):
+    """:meth:`DragLaw.generalized_forces` and the force density of all 6 + m fields, from one call."""
+    u = rigid_fields(samples.r)
+    if fields is not None:
+        u = np.concatenate([u, fields], axis=-3)
+    f = law.force_density(samples, u)
+    q = integrate_moments(samples, f)
+    if type(law).couple_density is not DragLaw.couple_density:
+        q = _add_couple_torque(law, samples, q)
+    return q[..., :6], (q[..., 6:] if fields is not None else None), f
+
+
+def forces_with_density(law, samples, fields):
+    """``law.generalized_forces(samples, fields)`` and ``law.force_density(samples, fields)`` together.
+
+    Parameters
+    ----------
+    law : DragLaw
+    samples : ShapeSamples
+    fields : ndarray, B + (m, 3, N)
+        Deformation velocity fields.
+
+    Returns
+    -------
+    R : ndarray, B + (6, 6)
+    D : ndarray, B + (6, m)
+    f : ndarray, B + (m, 3, N)
+        The force density of ``fields``.
+
+    Notes
+    -----
+    For a law that keeps the generic :meth:`DragLaw.generalized_forces`, the
+    force density of the deformation fields is already part of that call (its
+    last m fields), so one solve gives all three: for a nonlocal law (slender-body
+    theory) one operator build and factorisation instead of two. A law with its
+    own ``generalized_forces`` (RFT's moment formula) is called twice, as before.
+    """
+    if type(law).generalized_forces is DragLaw.generalized_forces:
+        res, dfm, f = _generic_forces(law, samples, fields)
+        return res, dfm, f[..., 6:, :, :]
+    res, dfm = law.generalized_forces(samples, fields)
+    return res, dfm, law.force_density(samples, fields)
 
 
 def _add_couple_torque(law, samples, q):

@@ -66,7 +66,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from .._checks import check_positive
-from ..drag import resolve_drag
+from ..drag import forces_with_density, resolve_drag
 from ..geometry import Helix
 from ..paper.parameters import GEL_STROKE as _G
 from ..quadrature import gauss_legendre, ladder_nodes
@@ -147,7 +147,9 @@ def dissipation_metric(alpha, rh, *, drag=None):
     Notes
     -----
     E uses the drag law's ``force_density`` on the deformation modes, R and D
-    its ``generalized_forces``; any :class:`~helixswim.drag.DragLaw` works.
+    its ``generalized_forces``; any :class:`~helixswim.drag.DragLaw` works. Both
+    come from :func:`helixswim.drag.forces_with_density` (one solve of a
+    slender-body operator instead of two).
     """
     drag = resolve_drag(drag)
     shape = Helix(alpha, rh)
@@ -158,8 +160,7 @@ def dissipation_metric(alpha, rh, *, drag=None):
         idx = np.flatnonzero(needed == n)
         x, w = gauss_legendre(int(n))
         smp = flat.take(idx).sample(x, w)
-        res, dfm = drag.generalized_forces(smp, smp.modes)
-        f = drag.force_density(smp, smp.modes)
+        res, dfm, f = forces_with_density(drag, smp, smp.modes)  # one operator solve for a nonlocal law
         e = np.einsum("bikn,bjkn,n->bij", smp.modes, f, w)
         e = 0.5 * (e + np.swapaxes(e, -1, -2))
         out[idx] = e - np.swapaxes(dfm, -1, -2) @ np.linalg.solve(res, dfm)

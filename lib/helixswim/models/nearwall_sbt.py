@@ -169,6 +169,8 @@ IMAGE_DIGITS = 32.0
 IMAGE_MARGIN = 8
 #: configurations per vectorised sub-batch (bounds memory, as in helixswim.sbt)
 _SUB = 32
+#: the component pairs i <= j of the image kernel's blocks, row by row
+_PAIRS_UPPER = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
 
 
 # --------------------------------------------------------------------------
@@ -628,16 +630,30 @@ class NearWallSBT(DragLaw):
         R, c0, c1, c2, d, e = _image_parts(pos, pos, n, hgt, hgt)
         batch = c0.shape[:-2]
         dtype = np.result_type(c0, n)
-        # all nine components W_ij at once, B + (3, 3, P, Q), each term in the order of the
-        # formula (module notes), then sum_pq w_p w_q P_m(s_p) W_ij P_n(s_q) in one matmul
-        c0, c1, c2, d, e = (a[..., None, None, :, :] for a in (c0, c1, c2, d, e))
-        ri, rj = R[..., :, None, :, :], R[..., None, :, :, :]
-        ni, nj = n[..., :, None, None, None], n[..., None, :, None, None]
-        w = c1 * ri * rj + c2 * ni * rj - d * ri * nj + e * ni * nj
-        diag = np.arange(3)
-        w[..., diag, diag, :, :] += c0[..., 0, :, :]
-        g = pw.T @ w.astype(dtype, copy=False) @ pw  # B + (3, 3, n, n)
-        g = np.swapaxes(g, -3, -2).reshape(batch + (3 * n_modes, 3 * n_modes))
+        # W_ij = R_i A_j + n_i B_j + c0 delta_ij, A_j = c1 R_j - d n_j, B_j = c2 R_j + e n_j (the formula of
+        # the module notes, regrouped); projected, G_ij = P'(R_i A_j)P + n_i P'B_jP + delta_ij P'c0P. By
+        # reciprocity (W_ij(x, y) = W_ji(y, x)) G_ji = G_ij^T: the blocks i <= j are formed, the others
+        # are their transposes
+        nq = n[..., :, None, None]
+        a = c1[..., None, :, :] * R - d[..., None, :, :] * nq  # B + (3, P, Q)
+        # the ten kernels projected at once: R_i A_j for the six pairs i <= j (slices of rows i of
+        # _PAIRS_UPPER), B_j (three), c0
+        terms = np.empty(batch + (10,) + c0.shape[-2:], dtype=dtype)
+        for i, lo in enumerate((0, 3, 5)):
+            np.multiply(R[..., i : i + 1, :, :], a[..., i:, :, :], out=terms[..., lo : lo + 3 - i, :, :])
+        np.multiply(c2[..., None, :, :], R, out=terms[..., 6:9, :, :])
+        terms[..., 6:9, :, :] += e[..., None, :, :] * nq
+        terms[..., 9, :, :] = c0
+        proj = pw.T @ terms @ pw  # B + (10, n, n)
+        g = np.empty(batch + (3, n_modes, 3, n_modes), dtype=proj.dtype)
+        for k, (i, j) in enumerate(_PAIRS_UPPER):
+            block = proj[..., k, :, :] + n[..., i, None, None] * proj[..., 6 + j, :, :]
+            if i == j:
+                g[..., i, :, i, :] = block + proj[..., 9, :, :]
+            else:
+                g[..., i, :, j, :] = block
+                g[..., j, :, i, :] = np.swapaxes(block, -1, -2)
+        g = g.reshape(batch + (3 * n_modes, 3 * n_modes))
         return 0.5 * (g + np.swapaxes(g, -1, -2))
 
     def _h_min(self, samples):
