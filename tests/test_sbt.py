@@ -462,6 +462,44 @@ def test_map_builds_each_galerkin_matrix_once(monkeypatch):
     assert n_once == geometric >= ok.sum() > 0
 
 
+def _all_pairs_gap(samples, m):
+    """geometry_metrics' closest approach by brute force: every pair of its m equispaced points."""
+    u, coef_map = hs.models.sbt._equispaced_map(samples.s.size, m)
+    pts = np.real(samples.r) @ coef_map.T  # (B, 3, m): the points the library searches
+    kappa = hs.models.sbt.geometry_metrics(samples)[0]
+    diff = pts[..., :, :, None] - pts[..., :, None, :]
+    d2 = np.sum(diff * diff, axis=-3)
+    far = np.abs(u[:, None] - u[None, :]) >= (np.pi / kappa)[..., None, None]
+    return np.sqrt(np.where(far, d2, np.inf).min(axis=(-1, -2)))
+
+
+@pytest.mark.parametrize("kind", ["helix", "bent"])
+def test_closest_approach_search_is_the_all_pairs_minimum(kind, rng):
+    """geometry_metrics searches only pairs beyond the smallest window of a sub-batch: the same minimum as all pairs."""
+    n = 48
+    x, w = gauss_legendre(n)
+    if kind == "helix":  # windows spread over the batch, so sub-batches mix near and far cut-offs
+        smp = hs.Helix(rng.uniform(0.05, 0.95, 70), np.exp(rng.uniform(np.log(0.03), np.log(3.0), 70))).sample(
+            x, w, modes=False)
+    else:  # a hairpin and S-bends: the closest approach between far-apart points of a non-helical curve
+        bend = rng.uniform(1.5, 6.0, 40)[:, None]
+        phi = bend * x[None, :] + rng.uniform(-0.5, 0.5, 40)[:, None] * x[None, :] ** 3
+        r = np.stack([np.zeros_like(phi), np.zeros_like(phi), np.zeros_like(phi)], axis=1)
+        # unit-speed planar curve with turning angle phi(s): integrate the tangent by the Legendre rule
+        t = np.stack([np.cos(phi), np.sin(phi), np.zeros_like(phi)], axis=1)
+        cum = np.polynomial.legendre.legvander(x, n - 1)
+        coef = np.linalg.solve(cum, t.transpose(0, 2, 1)).transpose(0, 2, 1)  # (B, 3, n)
+        integ = np.stack([np.polynomial.legendre.legint(c, axis=-1, lbnd=-1) for c in coef])
+        r = np.polynomial.legendre.legval(x, np.moveaxis(integ, -1, 0))
+        smp = hs.geometry.ShapeSamples(s=x, weights=w, r=r, t=t)
+    got = hs.models.sbt.geometry_metrics(smp)[1]
+    want = _all_pairs_gap(smp, max(64, 2 * n))
+    # the same points and the same arithmetic on each pair; only the set of pairs searched differs, and a
+    # minimum is exact: equal to the last bit
+    assert np.isfinite(want).sum() > 10
+    np.testing.assert_array_equal(got, want)
+
+
 def test_masked_law_is_not_a_new_cache_key():
     """SBT.masked() leaves SBT().cache_key() alone (a class attribute), so cached SBT studies stay valid."""
     law = SBT()

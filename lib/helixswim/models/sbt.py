@@ -452,18 +452,39 @@ def geometry_metrics(samples, *, n_check=None):
     kappa = np.sqrt(np.sum(dt * dt, axis=-2)).max(axis=-1)
     m = n_check or max(64, 2 * n)
     u, coef_map = _equispaced_map(n, m)
-    sep = np.abs(u[:, None] - u[None, :])
     batch = samples.r.shape[:-2]
     r_all = (np.real(samples.r) @ coef_map.T).reshape((-1, 3, m))  # (B, 3, m)
     window = (np.pi / np.maximum(kappa, 1e-300)).reshape(-1)
-    d_min = np.empty(r_all.shape[0])
-    for lo in range(0, r_all.shape[0], _SUB):  # bounded (B, m, m) temporaries
+    d_min = np.full(r_all.shape[0], np.inf)
+    du = u[1] - u[0]
+    for lo in range(0, r_all.shape[0], _SUB):  # bounded (b, pairs) temporaries
+        win = window[lo : lo + _SUB]
+        w_min = win.min()
+        if w_min > 2.0:  # no two points of the centreline are that far apart
+            continue
+        # only pairs i < j further apart than the smallest window of the sub-batch can count: index
+        # offsets j - i below w_min / du - 1 are nearer (the distance is symmetric, the diagonal excluded)
+        first = max(1, int(np.floor(w_min / du)) - 1) if np.isfinite(w_min) else 1
+        i, j, sep = _far_pairs(m, first - first % 8 or 1)
+        if not i.size:
+            continue
         r = r_all[lo : lo + _SUB]
-        diff = r[:, :, :, None] - r[:, :, None, :]
-        dist2 = np.sum(diff * diff, axis=1)  # (b, m, m)
-        far = sep >= window[lo : lo + _SUB, None, None]
-        d_min[lo : lo + _SUB] = np.sqrt(np.where(far, dist2, np.inf).reshape(dist2.shape[0], -1).min(axis=-1))
+        diff = r[:, :, i] - r[:, :, j]
+        dist2 = np.sum(diff * diff, axis=1)  # (b, pairs)
+        far = sep >= win[:, None]
+        d_min[lo : lo + _SUB] = np.sqrt(np.where(far, dist2, np.inf).min(axis=-1))
     return kappa, d_min.reshape(batch)
+
+
+@lru_cache(maxsize=64)
+def _far_pairs(m, first):
+    """Pairs (i, j) of :func:`_equispaced_map`'s m points with j - i >= first, and their separations |u_i - u_j|."""
+    i, j = np.triu_indices(m, k=first)
+    u = np.linspace(-1, 1, m)
+    sep = np.abs(u[i] - u[j])
+    for a in (i, j, sep):
+        a.setflags(write=False)
+    return i, j, sep
 
 
 @lru_cache(maxsize=32)
