@@ -35,6 +35,7 @@ forces the general quadrature path, e.g. to cross-check.
 from __future__ import annotations
 
 import os
+from functools import lru_cache
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 
@@ -283,7 +284,13 @@ def _threads() -> int:
         if n < 1:
             raise ValueError(f"HELIXSWIM_THREADS must be a positive integer (worker threads of the solver); got {env!r}")
         return n
-    return max(1, min(2, os.cpu_count() or 1))
+    return max(1, min(2, _cpu_count()))
+
+
+@lru_cache(maxsize=1)
+def _cpu_count() -> int:
+    # once per process: os.cpu_count() reads /sys on every call (about 20 us, paid by every solve)
+    return os.cpu_count() or 1
 
 
 def _store(res, dfm, mob, size, m_out, modes, sub, r_c, d_c, m_c):

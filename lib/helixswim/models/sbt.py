@@ -145,7 +145,7 @@ from .._checks import InputTypeError, as_float_scalar
 from ..drag import DragLaw, RangeWarning
 from ..geometry import Helix, ShapeSamples
 from ..paper.parameters import R_F
-from ..quadrature import gauss_legendre, ladder_nodes
+from ..quadrature import MAX_NODES, gauss_legendre, ladder_nodes
 
 __all__ = ["SBT", "SBTRangeWarning", "check_arclength", "geometry_metrics", "helix_metrics", "helix_regularised_share"]
 
@@ -383,14 +383,39 @@ def _kernel6(e, ta, tb, wd):
     return out
 
 
+@lru_cache(maxsize=64)
 def _harmonic(n):
-    return np.concatenate([[0.0], np.cumsum(1.0 / np.arange(1, n))]) if n > 1 else np.zeros(1)
+    """Harmonic numbers H_0..H_{n-1} (read-only; cached: every operator build asks for them)."""
+    h = np.concatenate([[0.0], np.cumsum(1.0 / np.arange(1, n))]) if n > 1 else np.zeros(1)
+    h.setflags(write=False)
+    return h
 
 
 #: largest accepted deviation of the line element :math:`|d\mathbf r/ds|` from 1 (SBT needs s to be
 #: arclength); 1e-4, not tighter: at k = 400 on the solver's 448 nodes the spectral derivative of an
 #: exact helix is itself only good to about 1e-5
 ARCLENGTH_TOL = 1e-4
+
+
+def _is_plain_rule(n, s, weights):
+    """The plain n-point Gauss--Legendre rule: weights B + (n,) equal to it (1e-12), nodes to 1e-14."""
+    if n <= MAX_NODES:
+        x_s, w_s = gauss_legendre(n)
+        if s is x_s and weights is w_s:  # the solver's own rule (cached, read-only): checked once per n
+            return _solver_rule_is_plain(n)
+    return _compare_rule(n, s, weights)
+
+
+def _compare_rule(n, s, weights):
+    x, w = _gauss(n)
+    wts = np.asarray(weights)
+    return bool(wts.shape[-1:] == (n,) and np.allclose(np.real(wts), w, rtol=1e-12, atol=0.0)
+                and np.allclose(s, x, rtol=0.0, atol=1e-14))
+
+
+@lru_cache(maxsize=None)
+def _solver_rule_is_plain(n):
+    return _compare_rule(n, *gauss_legendre(n))
 
 
 def check_arclength(samples):
@@ -407,11 +432,7 @@ def check_arclength(samples):
     centreline is 1 within :data:`ARCLENGTH_TOL` at every node.
     """
     n = samples.s.size
-    x, w = _gauss(n)
-    wts = np.asarray(samples.weights)
-    plain = (wts.shape[-1:] == (n,) and np.allclose(np.real(wts), w, rtol=1e-12, atol=0.0)
-             and np.allclose(samples.s, x, rtol=0.0, atol=1e-14))
-    if not plain:
+    if not _is_plain_rule(n, samples.s, samples.weights):
         raise ValueError(
             "samples must be on the plain Gauss--Legendre rule in arclength (samples.weights equal "
             "to the N-point rule, no line element folded in): SBT treats s as arclength; a shape that "
