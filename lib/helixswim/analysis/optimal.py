@@ -60,7 +60,7 @@ alpha in [ALPHA_MARGIN, 1 - ALPHA_MARGIN] and r_h in [RH_MIN, RH_MAX] on every s
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import partial
+from functools import lru_cache, partial
 
 import numpy as np
 from scipy.optimize import minimize
@@ -86,12 +86,19 @@ GEL_COMPARISON_CASES = ("dY-perimeter", "dtheta-perimeter", "dY-work", "dtheta-w
 N_SAMPLES = 128
 
 
+@lru_cache(maxsize=32)
 def _basis(n_harm: int, n: int):
+    """Fourier basis (1, cos jt, sin jt) and its t-derivative at n equispaced t, (n, 2 n_harm + 1) each.
+
+    Cached and read-only: the optimiser asks for the same basis at every evaluation.
+    """
     t = 2 * np.pi * np.arange(n) / n
     j = np.arange(1, n_harm + 1)
     cos, sin = np.cos(np.outer(t, j)), np.sin(np.outer(t, j))
     b = np.hstack([np.ones((n, 1)), cos, sin])
     db = np.hstack([np.zeros((n, 1)), -sin * j, cos * j])
+    b.setflags(write=False)
+    db.setflags(write=False)
     return b, db
 
 

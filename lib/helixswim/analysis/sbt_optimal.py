@@ -114,11 +114,14 @@ def helix_gap(alpha, rh, *, n_scan: int = 96):
     left = np.maximum(grid[np.maximum(j - 1, 0), np.arange(j.size)], lo_)
     right = np.minimum(grid[np.minimum(j + 1, n_scan - 1), np.arange(j.size)], 2.0)
     g = 0.5 * (np.sqrt(5) - 1)
+    probes = np.empty((2,) + left.shape)  # x1, x2: both probes in one pass of d2
     for _ in range(30):  # golden section (bracket shrinks by 0.618^30 ~ 5e-7) on the bracketing pair of scan cells
-        x1, x2 = right - g * (right - left), left + g * (right - left)
-        v = d2(np.stack([x1, x2]))  # both probes in one pass
+        step = g * (right - left)
+        np.subtract(right, step, out=probes[0])
+        np.add(left, step, out=probes[1])
+        v = d2(probes)
         smaller = v[0] < v[1]
-        right, left = np.where(smaller, x2, right), np.where(smaller, left, x1)
+        right, left = np.where(smaller, probes[1], right), np.where(smaller, left, probes[0])
     best = np.minimum(d2(0.5 * (left + right)), vals.min(axis=0))
     out[has] = np.sqrt(best)
     return out
