@@ -80,8 +80,10 @@ def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache, tmp_p
     serial_scan = phase.phase_scan(phis, drag=hs.RFT())
     serial_opt = _multistart_with_one_blas_thread(tmp_path)
     with parallel.local_cluster(2) as cluster, distributed.Client(cluster) as client:
-        # the workers start without dask's default malloc trim threshold (parallel.DASK_WORKER_CONFIG)
-        assert set(client.run(lambda: os.environ.get("MALLOC_TRIM_THRESHOLD_")).values()) == {None}
+        # the workers start without dask's default malloc trim threshold (parallel.DASK_WORKER_CONFIG):
+        # they inherit this process's setting (none, or the Makefile's), not distributed's 65536
+        assert set(client.run(lambda: os.environ.get("MALLOC_TRIM_THRESHOLD_")).values()) == {
+            os.environ.get("MALLOC_TRIM_THRESHOLD_")}
         ex = client.get_executor()
         remote_map = motility.circulation_map(law, rh_edges=RH_EDGES, alpha_edges=ALPHA_EDGES, executor=ex)
         remote_scan = phase.phase_scan(phis, drag=hs.RFT(), executor=ex)
