@@ -157,6 +157,28 @@ def _labels():
     return labels, {lab for lab in concordance.labels() if concordance.is_distinctive(lab)}
 
 
+#: tallest screenshot taken in one piece (CSS px); a taller page (the API reference, about 110,000 px at
+#: 1280 px wide) is saved in tiles of this height, ``<page>-<width>.png`` then ``-2.png``, ...: one
+#: full-page capture of it is about 140 megapixels and overran Playwright's 30 s screenshot timeout
+SHOT_TILE_PX = 16000
+
+
+def _screenshots(tab, stem):
+    """Save what a reader sees of the whole page, in tiles of at most SHOT_TILE_PX."""
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    for old in SCREENSHOTS.glob(f"{stem}-*.png"):  # tiles of an earlier, longer build
+        old.unlink()
+    height = int(tab.evaluate("document.documentElement.scrollHeight"))
+    if height <= SHOT_TILE_PX:
+        tab.screenshot(path=str(SCREENSHOTS / f"{stem}.png"), full_page=True)
+        return
+    width = int(tab.evaluate("document.documentElement.scrollWidth"))
+    for i, top in enumerate(range(0, height, SHOT_TILE_PX)):
+        name = f"{stem}.png" if i == 0 else f"{stem}-{i + 1}.png"
+        clip = {"x": 0, "y": top, "width": width, "height": min(SHOT_TILE_PX, height - top)}
+        tab.screenshot(path=str(SCREENSHOTS / name), full_page=True, clip=clip)
+
+
 @pytest.mark.parametrize("width", WIDTHS, ids=lambda w: f"{w}px")
 @pytest.mark.parametrize("page", PAGES or [None], ids=lambda p: p.stem if p else "not-built")
 def test_page_reads_whole(page, width, site_url, browser):
@@ -174,8 +196,7 @@ def test_page_reads_whole(page, width, site_url, browser):
         images = tab.evaluate(_IMAGES_JS)
         tables = tab.evaluate(_TABLE_TEXT_JS)
         codes = tab.evaluate(_CODE_JS)
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        tab.screenshot(path=str(SCREENSHOTS / f"{page.stem}-{width}.png"), full_page=True)
+        _screenshots(tab, f"{page.stem}-{width}")
     finally:
         ctx.close()
 
