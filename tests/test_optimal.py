@@ -95,3 +95,41 @@ def test_fourier_loop_outside_domain_and_bad_length():
         optimal.fourier_loop(np.ones(6))
     with pytest.raises(ValueError, match="domain"):
         optimal.stroke_measures(optimal.ellipse_params(0.05, 0.1, 0.5, 0.1))
+
+
+def _in_a_process(code, threads, out):
+    """Run ``code`` (which saves an array to sys.argv[1]) in a fresh process with OpenBLAS at ``threads``."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": str(threads), "OMP_NUM_THREADS": str(threads),
+           "HELIXSWIM_CACHE": "off"}
+    subprocess.run([sys.executable, "-c", code, str(out)], env=env, check=True, timeout=300)
+    return np.load(out)
+
+
+#: chapter 3's dtheta-perimeter optimisation (RFT), and a small SBT table of chapter 6's optimiser
+_THREAD_CASES = {
+    "rft-optimum": ("import sys, numpy as np; from helixswim.analysis import optimal as o; "
+                    "g = o.ellipse_params(*(o._G[k] for k in ('rh_bar', 'd_rh', 'alpha_bar', 'd_alpha'))); "
+                    "m = o.stroke_measures(g, n=128); "
+                    "p = o.optimise_stroke(g, target='dtheta', constraint='perimeter', level=m['perimeter'], "
+                    "n=128, maxiter=40).params; np.save(sys.argv[1], p)"),
+    "sbt-table": ("import sys, numpy as np; from helixswim.analysis import sbt_optimal as s; "
+                  "f = s.sbt_fields(n_x=10, n_beta=12); "
+                  "np.save(sys.argv[1], np.array([[f._m[i][j].get_coeffs() for j in range(2)] for i in range(2)]))"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(_THREAD_CASES))
+def test_optimisation_inputs_and_optima_do_not_depend_on_the_blas_thread_count(case, tmp_path):
+    """The same result at one and two BLAS threads, to the last bit (tools.parallel.one_blas_thread).
+
+    Without the limit both differed: the RFT optimum by about 0.2 in its Fourier coefficients (scipy's
+    OpenBLAS sums in another order with two threads, and SLSQP's iterations amplify the last bit), the SBT
+    table in its last bits (numpy's OpenBLAS), which SLSQP amplifies in the same way.
+    """
+    code = _THREAD_CASES[case]
+    np.testing.assert_array_equal(_in_a_process(code, 1, tmp_path / "one.npy"),
+                                  _in_a_process(code, 2, tmp_path / "two.npy"))

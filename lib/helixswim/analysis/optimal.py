@@ -72,7 +72,7 @@ from ..paper.parameters import GEL_STROKE as _G
 from ..quadrature import gauss_legendre, ladder_nodes
 from ..strokes import Loop
 from ..tools.cache import cached_arrays
-from ..tools.parallel import map_pieces
+from ..tools.parallel import map_pieces, one_blas_thread
 from .motility import connection_and_curl
 
 __all__ = ["fourier_loop", "ellipse_params", "gel_comparison", "dissipation_metric", "stroke_measures", "optimise_stroke",
@@ -253,6 +253,20 @@ def stroke_measures(params, *, drag=None, n: int = N_SAMPLES, work: bool = True,
     }
 
 
+def slsqp(fun, x0, **kwargs):
+    """``scipy.optimize.minimize(fun, x0, method="SLSQP", **kwargs)`` with one BLAS thread.
+
+    scipy's SLSQP calls the OpenBLAS bundled with scipy; with two threads its sums
+    run in another order and the iterations can end in another local optimum
+    (:func:`helixswim.tools.parallel.one_blas_thread`). Measured: chapter 3's
+    optima (:func:`gel_comparison`) differed by up to 0.2 in their Fourier
+    coefficients between one and two threads, and setting scipy's OpenBLAS alone
+    to one thread made them equal. Here the result is the same at any thread setting.
+    """
+    with one_blas_thread():
+        return minimize(fun, x0, method="SLSQP", **kwargs)
+
+
 @dataclass
 class StrokeOptimum:
     """Result of :func:`optimise_stroke`: the Fourier parameters and the loop's measures."""
@@ -367,8 +381,7 @@ def optimise_stroke(start, *, target: str = "dY", constraint: str = "perimeter",
             best.update(value=sign * mm[target], p=np.array(p))
         return -sign * mm[target] / scale, -sign * mm["grad_" + target] / scale
 
-    res = minimize(fun, p0, jac=True, method="SLSQP", constraints=cons,
-                   options={"maxiter": maxiter, "ftol": 1e-10})
+    res = slsqp(fun, p0, jac=True, constraints=cons, options={"maxiter": maxiter, "ftol": 1e-10})
     candidates = [res.x] + ([best["p"]] if best["p"] is not None else [])
     results = []
     for cand in candidates:

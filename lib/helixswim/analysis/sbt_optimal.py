@@ -52,7 +52,6 @@ import warnings
 
 import numpy as np
 from scipy.interpolate import RectBivariateSpline
-from scipy.optimize import minimize
 
 from ..drag import RangeWarning
 from ..models.sbt import GAP_REJECT, SBT
@@ -60,9 +59,10 @@ from ..paper.parameters import GEL_STROKE as _G
 from ..paper.parameters import R_F
 from ..strokes import net_displacement
 from ..tools.cache import cached_arrays
+from ..tools.parallel import one_blas_thread
 from ..solver import connection
 from .optimal import (ALPHA_MARGIN, _basis, _restore, _split, dissipation_metric, ellipse_params, fourier_loop,
-                      gel_comparison, optimise_stroke, random_starts, stroke_measures)
+                      gel_comparison, optimise_stroke, random_starts, slsqp, stroke_measures)
 
 __all__ = ["GAP_C", "helix_gap", "SBTFields", "sbt_fields", "sbt_map_grid", "loop_gap", "exact_measures", "sbt_optima",
            "optima_summary", "best_params"]
@@ -180,6 +180,16 @@ class SBTFields:
         return g
 
 
+def _one_thread(compute):
+    """compute, run with every BLAS at one thread: its result then does not depend on the thread setting."""
+
+    def run():
+        with one_blas_thread():
+            return compute()
+
+    return run
+
+
 def sbt_fields(*, r_f: float = R_F, n_x: int = 56, n_beta: int = 72) -> SBTFields:
     """The SBT connection and metric tabulated on an n_x x n_beta grid (cached); see :class:`SBTFields`."""
     law = SBT(r_f)
@@ -209,7 +219,8 @@ def sbt_fields(*, r_f: float = R_F, n_x: int = 56, n_beta: int = 72) -> SBTField
                     print(f"sbt_fields: column {i + 1}/{n_x}", file=sys.stderr, flush=True)
         return {"x": x, "beta": b, "one_form": m, "metric": g, "inside": inside}
 
-    return SBTFields(cached_arrays("sbt_fields", (r_f, n_x, n_beta, x, b), compute))
+    # one BLAS thread: the optimiser amplifies the table's last bits (tools.parallel.one_blas_thread)
+    return SBTFields(cached_arrays("sbt_fields", (r_f, n_x, n_beta, x, b), _one_thread(compute)))
 
 
 def sbt_map_grid(*, r_f: float = R_F, n_rh: int = 160, n_alpha: int = 160, alpha_min: float = 0.1) -> dict:
@@ -314,8 +325,8 @@ def _project(p, c, r_f, n, constraint, level, fields):
     cons = [{"type": "ineq", "fun": lambda q: ineq(q)[0], "jac": lambda q: ineq(q)[1]},
             {"type": "eq", "fun": lambda q: stroke_measures(q, n=n, work=work, fields=fields, _clip=True)[key] / level - 1,
              "jac": lambda q: stroke_measures(q, n=n, work=work, fields=fields, _clip=True)["grad_" + key] / level}]
-    res = minimize(lambda q: (np.sum((q - p) ** 2), 2 * (q - p)), p, jac=True, method="SLSQP",
-                   constraints=cons, options={"maxiter": 100, "ftol": 1e-12})
+    res = slsqp(lambda q: (np.sum((q - p) ** 2), 2 * (q - p)), p, jac=True, constraints=cons,
+                options={"maxiter": 100, "ftol": 1e-12})
     return res.x
 
 
@@ -414,7 +425,7 @@ def sbt_optima(*, c: float = GAP_C, r_f: float = R_F, n_random: int = 7, seed: i
         return out
 
     parts = (c, r_f, n_random, seed, n, maxiter, gel, *(rft[k] for k in sorted(rft)))
-    return cached_arrays("sbt_optima", parts, compute)
+    return cached_arrays("sbt_optima", parts, _one_thread(compute))
 
 
 def best_params(runs: dict, case: str) -> np.ndarray:

@@ -24,8 +24,10 @@ from contextlib import contextmanager
 from typing import Callable, Iterable, Sequence
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
-__all__ = ["chunks", "map_pieces", "map_array_chunks", "local_cluster", "environ_restored", "DASK_WORKER_CONFIG"]
+__all__ = ["chunks", "map_pieces", "map_array_chunks", "local_cluster", "environ_restored", "DASK_WORKER_CONFIG",
+           "one_blas_thread"]
 
 #: configurations per chunk of a grid: large enough that a chunk amortises
 #: the solver's vectorisation, small enough that a 512 x 512 grid gives work to
@@ -40,6 +42,25 @@ CHUNK = 4096
 #: default and 2.0, 2.3 and 2.0 s with this setting (serially, in-process: 2.0 s).
 #: :func:`local_cluster` applies it; for another cluster put the same key in its dask configuration.
 DASK_WORKER_CONFIG = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
+
+
+@contextmanager
+def one_blas_thread():
+    """Run the block with every loaded BLAS (numpy's and scipy's OpenBLAS) at one thread (threadpoolctl).
+
+    With several threads OpenBLAS adds in another order, so results change in the
+    last bit with the machine's thread setting. Most studies do not care; a local
+    optimisation does: SLSQP's iterations amplify a last-bit difference in its
+    input (an interpolated map, a Jacobian) or in its own linear algebra into
+    another local optimum. Measured here: chapter 3's dtheta-perimeter optimum
+    moved by 0.2 in its Fourier coefficients, and the SBT-optimal loops of
+    chapter 6 by up to 90 %, between one and two threads. The optimisations
+    and the tables they read are computed inside this block, so they are the same
+    at any ``OPENBLAS_NUM_THREADS`` (and equal to what ``make test``, one BLAS
+    thread per worker, caches for the book). The previous limits come back on exit.
+    """
+    with threadpool_limits(limits=1, user_api="blas"):
+        yield
 
 
 def chunks(size: int, chunk: int = CHUNK) -> list[slice]:
