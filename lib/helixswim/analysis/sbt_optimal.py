@@ -180,16 +180,6 @@ class SBTFields:
         return g
 
 
-def _one_thread(compute):
-    """compute, run with every BLAS at one thread: its result then does not depend on the thread setting."""
-
-    def run():
-        with one_blas_thread():
-            return compute()
-
-    return run
-
-
 def sbt_fields(*, r_f: float = R_F, n_x: int = 56, n_beta: int = 72) -> SBTFields:
     """The SBT connection and metric tabulated on an n_x x n_beta grid (cached); see :class:`SBTFields`."""
     law = SBT(r_f)
@@ -220,7 +210,7 @@ def sbt_fields(*, r_f: float = R_F, n_x: int = 56, n_beta: int = 72) -> SBTField
         return {"x": x, "beta": b, "one_form": m, "metric": g, "inside": inside}
 
     # one BLAS thread: the optimiser amplifies the table's last bits (tools.parallel.one_blas_thread)
-    return SBTFields(cached_arrays("sbt_fields", (r_f, n_x, n_beta, x, b), _one_thread(compute)))
+    return SBTFields(cached_arrays("sbt_fields", (r_f, n_x, n_beta, x, b), one_blas_thread()(compute)))
 
 
 def sbt_map_grid(*, r_f: float = R_F, n_rh: int = 160, n_alpha: int = 160, alpha_min: float = 0.1) -> dict:
@@ -425,7 +415,7 @@ def sbt_optima(*, c: float = GAP_C, r_f: float = R_F, n_random: int = 7, seed: i
         return out
 
     parts = (c, r_f, n_random, seed, n, maxiter, gel, *(rft[k] for k in sorted(rft)))
-    return cached_arrays("sbt_optima", parts, _one_thread(compute))
+    return cached_arrays("sbt_optima", parts, one_blas_thread()(compute))
 
 
 def best_params(runs: dict, case: str) -> np.ndarray:

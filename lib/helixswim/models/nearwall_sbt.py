@@ -140,7 +140,7 @@ from ..paper.parameters import GEL_STROKE, R_F
 from ..quadrature import gauss_legendre
 from ..solver import solve_shape
 from .nearwall import wall_coefficients
-from .sbt import SBT, SBTRangeWarning
+from .sbt import _PAIRS, SBT, SBTRangeWarning
 
 __all__ = [
     "NearWallSBT",
@@ -169,8 +169,6 @@ IMAGE_DIGITS = 32.0
 IMAGE_MARGIN = 8
 #: configurations per vectorised sub-batch (bounds memory, as in helixswim.sbt)
 _SUB = 32
-#: the component pairs i <= j of the image kernel's blocks, row by row
-_PAIRS_UPPER = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
 
 
 # --------------------------------------------------------------------------
@@ -636,17 +634,16 @@ class NearWallSBT(DragLaw):
         # are their transposes
         nq = n[..., :, None, None]
         a = c1[..., None, :, :] * R - d[..., None, :, :] * nq  # B + (3, P, Q)
-        # the ten kernels projected at once: R_i A_j for the six pairs i <= j (slices of rows i of
-        # _PAIRS_UPPER), B_j (three), c0
+        # the ten kernels projected at once: R_i A_j for the six pairs (i, j) of _PAIRS, B_j (three), c0
         terms = np.empty(batch + (10,) + c0.shape[-2:], dtype=dtype)
-        for i, lo in enumerate((0, 3, 5)):
-            np.multiply(R[..., i : i + 1, :, :], a[..., i:, :, :], out=terms[..., lo : lo + 3 - i, :, :])
+        for k, (i, j) in enumerate(_PAIRS):
+            np.multiply(R[..., i, :, :], a[..., j, :, :], out=terms[..., k, :, :])
         np.multiply(c2[..., None, :, :], R, out=terms[..., 6:9, :, :])
         terms[..., 6:9, :, :] += e[..., None, :, :] * nq
         terms[..., 9, :, :] = c0
         proj = pw.T @ terms @ pw  # B + (10, n, n)
         g = np.empty(batch + (3, n_modes, 3, n_modes), dtype=proj.dtype)
-        for k, (i, j) in enumerate(_PAIRS_UPPER):
+        for k, (i, j) in enumerate(_PAIRS):
             block = proj[..., k, :, :] + n[..., i, None, None] * proj[..., 6 + j, :, :]
             if i == j:
                 g[..., i, :, i, :] = block + proj[..., 9, :, :]

@@ -486,6 +486,7 @@ def geometry_metrics(samples, *, n_check=None):
         # only pairs i < j further apart than the smallest window of the sub-batch can count: index
         # offsets j - i below w_min / du - 1 are nearer (the distance is symmetric, the diagonal excluded)
         first = max(1, int(np.floor(w_min / du)) - 1) if np.isfinite(w_min) else 1
+        # rounded down to a multiple of 8 (at least 1): a few more pairs, and far fewer cached index sets
         i, j, sep = _far_pairs(m, first - first % 8 or 1)
         if not i.size:
             continue
