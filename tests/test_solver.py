@@ -185,3 +185,51 @@ class _Fixed(Helix):
 
     def take(self, index):
         return _Fixed(self.alpha.ravel()[index], self.rh.ravel()[index])
+
+
+# the solver's thread pool (HELIXSWIM_THREADS) must not change a single bit: `make test` runs with one
+# thread per xdist worker, so the two-thread path is checked here, for every shipped law and path (the
+# closed-form RFT path has no thread pool; RFT is run through the quadrature)
+THREAD_LAWS = {
+    "RFT (quadrature)": lambda: hs.RFT(ratio=1.6),
+    "NearWallRFT": lambda: hs.NearWallRFT(1.5, normal=(0.2, 0.95, -0.1)),
+    "SBT": lambda: hs.SBT(),
+    "NearWallSBT": lambda: hs.NearWallSBT(1.5, normal=(0.2, 0.95, -0.1)),
+}
+
+
+@pytest.mark.parametrize("make_law", list(THREAD_LAWS.values()), ids=list(THREAD_LAWS))
+def test_results_do_not_depend_on_the_solver_thread_count(monkeypatch, make_law):
+    from helixswim.analysis.motility import connection_and_curl
+
+    law = make_law()
+    alpha = np.array([[0.35], [0.6], [0.85]])
+    rh = np.array([[0.12, 0.3, 0.7]])
+    monkeypatch.setattr(solver, "CHUNK_NODES", 64)  # a chunk per configuration or two: several tasks
+    runs = []
+    for threads in ("1", "2"):
+        monkeypatch.setenv("HELIXSWIM_THREADS", threads)
+        sol = hs.solve_shape(Helix(alpha, rh), drag=law, method="quadrature")
+        admissible, ok, _ = solver.solve_admissible(Helix(alpha, rh), drag=law)
+        assert ok.all()
+        runs.append((sol.resistance, sol.deformation, sol.mobility, admissible.mobility,
+                     *connection_and_curl(alpha, rh, drag=law)))
+    assert len(solver._tasks(solver._needed_nodes(Helix(alpha, rh), law))) > 2
+    for one, two in zip(*runs):
+        np.testing.assert_array_equal(one, two)
+
+
+@pytest.mark.parametrize("make_law", [THREAD_LAWS["RFT (quadrature)"], THREAD_LAWS["NearWallRFT"]],
+                         ids=["RFT", "NearWallRFT"])
+def test_conical_helix_results_do_not_depend_on_the_solver_thread_count(monkeypatch, make_law):
+    """The other shipped shape (Eq. defect), under the laws that accept it (SBT refuses xi != 0)."""
+    shape = hs.ConicalHelix(np.array([[0.4], [0.8]]), np.array([[0.15, 0.5]]), xi=0.1)
+    monkeypatch.setattr(solver, "CHUNK_NODES", 64)
+    runs = []
+    for threads in ("1", "2"):
+        monkeypatch.setenv("HELIXSWIM_THREADS", threads)
+        sol = hs.solve_shape(shape, drag=make_law())
+        runs.append((sol.resistance, sol.deformation, sol.mobility))
+    assert len(solver._tasks(solver._needed_nodes(shape, make_law()))) > 2
+    for one, two in zip(*runs):
+        np.testing.assert_array_equal(one, two)
