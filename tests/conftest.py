@@ -32,6 +32,11 @@ SLOW_FIXTURES = {"series", "symbolic_series"}
 #: xdist worker, so that a second worker does not evaluate the same claims again (cold: the same studies
 #: computed twice at once, before either has reached the disk cache)
 ONE_WORKER_FILES = {"test_claims.py"}
+#: units sent to the same worker as another file, after it: chapter 6 reads the studies the claims
+#: registry computes (the SBT optima, the second settling run, the near-wall sweeps). On the other
+#: worker it started while the registry was still computing them and waited on their cache locks
+#: (measured: about 6 s idle in a cold run; the cache's "Computed once" lock makes the wait safe, not free)
+SAME_WORKER_AS = {"ch6_wall_sbt.ipynb": "tests/test_claims.py"}
 
 
 def pytest_configure(config):
@@ -48,18 +53,23 @@ def pytest_xdist_make_scheduler(config, log):
     class _OneWorkerFiles(LoadScopeScheduling):
         def _split_scope(self, nodeid):
             path = nodeid.split("::", 1)[0]
-            return path if path.rsplit("/", 1)[-1] in ONE_WORKER_FILES else nodeid
+            name = path.rsplit("/", 1)[-1]
+            if name in SAME_WORKER_AS:
+                return SAME_WORKER_AS[name]
+            return path if name in ONE_WORKER_FILES else nodeid
 
     return _OneWorkerFiles(config, log)
 
 
-#: the longest units of a cold `make test` (measured with --durations on this 2-core machine: the claims
-#: registry about 110 s, chapter 5 about 45 s, the settling run about 37 s, chapter 6 about 27 s, the SBT
-#: optima about 15 s), dispatched first so that the two xdist workers share them and the many short tests
-#: fill in behind (longest first); a scheduling order only, every test still runs
-LONGEST_FIRST = ("tests/test_claims.py", "book/ch5_beyond_rft.ipynb",
+#: the longest units of a cold `make test` (measured on this 2-core machine: the claims registry about
+#: 95 s and chapter 6 after it about 25 s (SAME_WORKER_AS), chapter 5 about 45 s, the settling run about
+#: 33 s, the SBT optima about 15 s), dispatched first so that the two xdist workers share them and the many
+#: short tests fill in behind; a scheduling order only, every test still runs. The settling run goes before
+#: chapter 5: the registry computes the SBT phase scan chapter 5 opens with, and started together the two
+#: computed it at once, one of them waiting on the other's cache lock (measured: about 6 s idle)
+LONGEST_FIRST = ("tests/test_claims.py", "book/ch6_wall_sbt.ipynb",
                  "tests/test_wall_studies.py::test_settling_swimmer_stays_inside_the_laws_range",
-                 "book/ch6_wall_sbt.ipynb", "tests/test_sbt_optimal.py", "book/ch4_symmetry_breaking.ipynb",
+                 "book/ch5_beyond_rft.ipynb", "tests/test_sbt_optimal.py", "book/ch4_symmetry_breaking.ipynb",
                  "book/explore.ipynb")
 
 

@@ -233,3 +233,13 @@ def test_conical_helix_results_do_not_depend_on_the_solver_thread_count(monkeypa
     assert len(solver._tasks(solver._needed_nodes(shape, make_law()))) > 2
     for one, two in zip(*runs):
         np.testing.assert_array_equal(one, two)
+
+
+def test_helix_take_is_the_helix_of_the_taken_values(rng):
+    """The solver's sub-batches (Helix.take, which skips re-validation) hold exactly the taken values."""
+    shape = Helix(rng.uniform(0.05, 0.95, (4, 1)), np.exp(rng.uniform(-3, 1, (1, 5))))
+    idx = np.array([0, 3, 7, 19])
+    sub, ref = shape.take(idx), Helix(shape.alpha.ravel()[idx], shape.rh.ravel()[idx])
+    for name in ("alpha", "rh", "k"):
+        np.testing.assert_array_equal(getattr(sub, name), getattr(ref, name))
+    assert sub.batch_shape == (4,) and type(sub) is Helix

@@ -347,7 +347,11 @@ class Helix(Shape):
         return nodes_for_wavenumber(self.k)
 
     def take(self, index):
-        return Helix(self.alpha.ravel()[index], self.rh.ravel()[index], allow_rod=True)
+        # values checked when this batch was made: taken as they are (the solver takes a sub-batch per
+        # chunk, for every solve), with k taken too rather than computed again (the same values)
+        sub = object.__new__(Helix)
+        sub.alpha, sub.rh, sub.k = (np.asarray(v).ravel()[index] for v in (self.alpha, self.rh, self.k))
+        return sub
 
     def sample(self, s, weights, *, modes=True):
         a, r, k = self.alpha[..., None], self.rh[..., None], self.k[..., None]

@@ -407,6 +407,16 @@ def _harmonic(n):
     return h
 
 
+@lru_cache(maxsize=64)
+def _posed_scaling(n_modes, shift):
+    """:meth:`SBT.well_posed`'s mass normalisation 1/sqrt(2/(2m+1)) per unknown and shift times I (read-only)."""
+    scale = 1.0 / np.sqrt(np.tile(2.0 / (2 * np.arange(n_modes) + 1), 3))
+    eye = shift * np.eye(3 * n_modes)
+    for a in (scale, eye):
+        a.setflags(write=False)
+    return scale, eye
+
+
 #: largest accepted deviation of the line element :math:`|d\mathbf r/ds|` from 1 (SBT needs s to be
 #: arclength); 1e-4, not tighter: at k = 400 on the solver's 448 nodes the spectral derivative of an
 #: exact helix is itself only good to about 1e-5
@@ -739,11 +749,10 @@ class SBT(DragLaw):
         if g is None:
             return self._chunked(samples, lambda sub: self.well_posed(sub, self.galerkin_matrix(sub)))
         g = np.real(g)  # the real configuration's operator (complex samples: complex-step derivatives)
-        n_modes = g.shape[-1] // 3
-        scale = 1.0 / np.sqrt(np.tile(2.0 / (2 * np.arange(n_modes) + 1), 3))
+        scale, shift = _posed_scaling(g.shape[-1] // 3, SPECTRAL_MARGIN * self.spectral_floor())
         shifted = g * scale[:, None]  # g (scale_i scale_j) - margin floor I, in place (g is large)
         shifted *= scale[None, :]
-        shifted -= SPECTRAL_MARGIN * self.spectral_floor() * np.eye(3 * n_modes)
+        shifted -= shift
         try:
             np.linalg.cholesky(shifted)
             return np.ones(g.shape[:-2], dtype=bool)
