@@ -6,20 +6,27 @@ STAMP := $(VENV)/.installed
 
 .PHONY: test test-fast book browser-test vendor lab bench validate clean
 
-$(BIN)/python:
-	$(PYTHON) -m venv $(VENV)
-
 # the pins are installed by uv (pinned here), which fetches and unpacks wheels in parallel:
 # about 10 s on a fresh machine where pip took about 40 s (README, "The two commands").
+# uv itself goes into .cache/ with the system pip, and makes the venv too (no pip or setuptools
+# seeded into it, which nothing here uses): 3.3 s for the whole install on a warm wheel cache,
+# against 7.0 s with `python -m venv` plus pip installing uv into it
+UV_VERSION := 0.13.15
+UV_DIR := .cache/uv-$(UV_VERSION)
+UV := $(UV_DIR)/bin/uv
+$(UV):
+	$(PYTHON) -m pip install --quiet --target $(UV_DIR) uv==$(UV_VERSION)
+
+$(BIN)/python: | $(UV)
+	$(UV) venv --quiet --python "$$($(PYTHON) -c 'import sys; print(sys.executable)')" $(VENV)
+
 # Bytecode: this machine sets PYTHONDONTWRITEBYTECODE=1, so no .pyc would ever be written and
 # every kernel and worker would compile its imports again (4.7 s against 1.5 s per process).
 # Unexported here, Python writes each .pyc the first time a module is imported: 4 s once, against
 # 9 to 11 s for compiling all of site-packages up front (uv's --compile-bytecode), most of it never imported
 unexport PYTHONDONTWRITEBYTECODE
-UV := uv==0.13.15
 $(STAMP): requirements.txt pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install --quiet $(UV)
-	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt
+	$(UV) pip install --quiet --python $(BIN)/python -r requirements.txt
 	touch $(STAMP)
 
 # two xdist workers on two cores: one BLAS thread each (OpenBLAS's own threads on
@@ -53,7 +60,7 @@ browser-test: $(STAMP)
 
 ## make lab: JupyterLab on the book's notebooks, in the same environment (live widgets)
 lab: $(STAMP)
-	$(BIN)/python -m pip install --quiet jupyterlab==4.6.6
+	$(UV) pip install --quiet --python $(BIN)/python jupyterlab==4.6.6
 	$(BIN)/jupyter lab book $(if $(filter 0,$(shell id -u)),--allow-root)
 
 bench: $(STAMP)
