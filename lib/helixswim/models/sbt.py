@@ -825,9 +825,9 @@ class SBT(DragLaw):
             tables = (_near_tables(lay, i0, min(i0 + step, n_nodes)) for i0 in range(0, n_nodes, step))
         for i0, i1, pv, qd in tables:
             b = i1 - i0
-            vals = np.matmul(coef, pv).reshape(batch + (6, b, q2))  # r and t at the near points
+            t_near = np.matmul(coef[:, 3:, :], pv).reshape(batch + (3, b, q2))  # t at the near points
             e = np.matmul(coef[:, :3, :], qd).reshape(batch + (3, b, q2))
-            kern = _kernel6(e, t[..., :, i0:i1, None], vals[..., 3:, :, :], lay["wd_near"][i0:i1])
+            kern = _kernel6(e, t[..., :, i0:i1, None], t_near, lay["wd_near"][i0:i1])
             # per outer node i: (B 6, 2Q) @ (2Q, n)
             p_near = np.moveaxis(pv[:n_modes].reshape(n_modes, b, q2), 0, -1)  # (b, 2Q, n)
             kb = np.moveaxis(kern.reshape(nb * 6, b, q2), 1, 0)  # (b, B 6, 2Q)
