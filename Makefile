@@ -51,7 +51,7 @@ book: $(STAMP) vendor
 
 ## make vendor: MathJax, require.js and the widget manager at pinned versions, hash-checked, into _vendor/
 vendor: $(STAMP)
-	$(BIN)/python book/_ext/vendor_js.py _vendor
+	UV=$(abspath $(UV)) $(BIN)/python book/_ext/vendor_js.py _vendor
 
 ## make browser-test: open every built page in headless Chromium (Debian's /usr/bin/chromium) and check it offline
 browser-test: $(STAMP)
