@@ -3,6 +3,8 @@
 import mpmath
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import helixswim as hs
 from helixswim.drag import RFT, DragLaw
@@ -170,9 +172,6 @@ def test_partial_loss_of_the_imaginary_part_is_refused():
     with pytest.raises(ValueError, match="lost part of the imaginary part"):
         hs.motility_map(np.array([0.0, 0.2]), np.array([0.3, 1.0]), drag=law)  # batch, alpha = 0 included
 
-
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 
 @settings(max_examples=6, deadline=None)

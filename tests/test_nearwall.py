@@ -129,8 +129,6 @@ def test_corrected_omega_eps2_is_the_printed_nw_mw_with_factor_minus_one_over_k5
 def test_projected_reading_not_literal_reproduces_printed_nw_mw_structure(series):
     """The literal reading y_h = y x t gives the same n_w, m_w structure times L/(L-1) (tens of per cent here); the
     printed prefactor 1/(8 h L k ...) with L, not h_p = h_c (L-1), is what selects the projected reading."""
-    import sympy as sp
-
     rp, k, rpd, kd, hc = CASES[0]
     L = np.log(2 * hc / RF)
     eps = 2e-4

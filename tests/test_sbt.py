@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import helixswim as hs
-from helixswim.analysis import motility, phase, sbt_studies; from helixswim.analysis import rigid_helix
+from helixswim.analysis import motility, rigid_helix
 from helixswim.quadrature import gauss_legendre
 from helixswim.models.sbt import SBT, SBTRangeWarning
 

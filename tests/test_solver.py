@@ -96,11 +96,11 @@ def test_velocities_equal_connection_times_rates(rng):
 def test_deformation_forces_balance_rigid_drag(rng):
     alpha, rh = rng.uniform(0, 0.99, 10), np.exp(rng.uniform(-3, 1, 10))
     ad, rd = rng.normal(size=10), rng.normal(size=10)
-    f, l = hs.deformation_forces(alpha, rh, ad, rd)
+    force, torque = hs.deformation_forces(alpha, rh, ad, rd)
     u, w = hs.velocities(alpha, rh, ad, rd)
     res = hs.resistance_matrix(alpha, rh)
     rigid = np.einsum("...ij,...j->...i", res, np.concatenate([u, w], axis=-1))
-    np.testing.assert_allclose(rigid, -np.concatenate([f, l], axis=-1), atol=1e-12)
+    np.testing.assert_allclose(rigid, -np.concatenate([force, torque], axis=-1), atol=1e-12)
 
 
 def test_straight_rod_radial_rate_is_pure_translation():

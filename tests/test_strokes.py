@@ -51,7 +51,10 @@ def test_periodic_rule_converges_geometrically():
 def test_net_displacement_is_independent_of_time_parametrisation():
     """Stokes flow has no time scale: traversing the loop at a varying rate changes nothing."""
     base = hs.gel_loop(0.7)
-    tau = lambda t: t + 0.5 * np.sin(t)  # monotone reparametrisation of [0, 2 pi)
+
+    def tau(t):  # monotone reparametrisation of [0, 2 pi)
+        return t + 0.5 * np.sin(t)
+
     warped = Loop(rh=lambda t: base._rh(tau(t)), alpha=lambda t: base._alpha(tau(t)))
     np.testing.assert_allclose(hs.net_displacement(warped), hs.net_displacement(base), rtol=1e-10, atol=1e-15)
 

@@ -1,7 +1,5 @@
 """Symbolic checks of sec:Kinematics: the frame and the decomposition of Eq. (defvel1)."""
 
-import sympy as sp
-
 from helixswim.paper.symbolic import kinematics as symkin
 
 
