@@ -198,6 +198,18 @@ THREAD_LAWS = {
 }
 
 
+def _assert_same_at_one_and_two_threads(monkeypatch, compute, shape, law):
+    """compute() with HELIXSWIM_THREADS 1 and 2, on chunks small enough that the pool gets several tasks."""
+    monkeypatch.setattr(solver, "CHUNK_NODES", 64)  # a chunk per configuration or two
+    assert len(solver._tasks(solver._needed_nodes(shape, law))) > 2
+    runs = []
+    for threads in ("1", "2"):
+        monkeypatch.setenv("HELIXSWIM_THREADS", threads)
+        runs.append(compute())
+    for one, two in zip(*runs):
+        np.testing.assert_array_equal(one, two)
+
+
 @pytest.mark.parametrize("make_law", list(THREAD_LAWS.values()), ids=list(THREAD_LAWS))
 def test_results_do_not_depend_on_the_solver_thread_count(monkeypatch, make_law):
     from helixswim.analysis.motility import connection_and_curl
@@ -205,34 +217,28 @@ def test_results_do_not_depend_on_the_solver_thread_count(monkeypatch, make_law)
     law = make_law()
     alpha = np.array([[0.35], [0.6], [0.85]])
     rh = np.array([[0.12, 0.3, 0.7]])
-    monkeypatch.setattr(solver, "CHUNK_NODES", 64)  # a chunk per configuration or two: several tasks
-    runs = []
-    for threads in ("1", "2"):
-        monkeypatch.setenv("HELIXSWIM_THREADS", threads)
+
+    def compute():
         sol = hs.solve_shape(Helix(alpha, rh), drag=law, method="quadrature")
         admissible, ok, _ = solver.solve_admissible(Helix(alpha, rh), drag=law)
         assert ok.all()
-        runs.append((sol.resistance, sol.deformation, sol.mobility, admissible.mobility,
-                     *connection_and_curl(alpha, rh, drag=law)))
-    assert len(solver._tasks(solver._needed_nodes(Helix(alpha, rh), law))) > 2
-    for one, two in zip(*runs):
-        np.testing.assert_array_equal(one, two)
+        return (sol.resistance, sol.deformation, sol.mobility, admissible.mobility,
+                *connection_and_curl(alpha, rh, drag=law))
+
+    _assert_same_at_one_and_two_threads(monkeypatch, compute, Helix(alpha, rh), law)
 
 
 @pytest.mark.parametrize("make_law", [THREAD_LAWS["RFT (quadrature)"], THREAD_LAWS["NearWallRFT"]],
                          ids=["RFT", "NearWallRFT"])
 def test_conical_helix_results_do_not_depend_on_the_solver_thread_count(monkeypatch, make_law):
     """The other shipped shape (Eq. defect), under the laws that accept it (SBT refuses xi != 0)."""
-    shape = hs.ConicalHelix(np.array([[0.4], [0.8]]), np.array([[0.15, 0.5]]), xi=0.1)
-    monkeypatch.setattr(solver, "CHUNK_NODES", 64)
-    runs = []
-    for threads in ("1", "2"):
-        monkeypatch.setenv("HELIXSWIM_THREADS", threads)
-        sol = hs.solve_shape(shape, drag=make_law())
-        runs.append((sol.resistance, sol.deformation, sol.mobility))
-    assert len(solver._tasks(solver._needed_nodes(shape, make_law()))) > 2
-    for one, two in zip(*runs):
-        np.testing.assert_array_equal(one, two)
+    shape, law = hs.ConicalHelix(np.array([[0.4], [0.8]]), np.array([[0.15, 0.5]]), xi=0.1), make_law()
+
+    def compute():
+        sol = hs.solve_shape(shape, drag=law)
+        return sol.resistance, sol.deformation, sol.mobility
+
+    _assert_same_at_one_and_two_threads(monkeypatch, compute, shape, law)
 
 
 def test_helix_take_is_the_helix_of_the_taken_values(rng):
