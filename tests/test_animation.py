@@ -1,11 +1,13 @@
 """Lab-frame motion along a stroke and its animation (helixswim.figures.animation)."""
 
 import gc
+import re
 
 import matplotlib
 
 matplotlib.use("Agg")
 
+import matplotlib as mpl  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
@@ -86,3 +88,37 @@ def test_cached_animation_is_the_rendered_one(tmp_path, monkeypatch):
     assert list(tmp_path.glob("stroke-animation-*.npz"))
     again = animation.stroke_animation_html(loop, frames=8, cycles=1, cache=("gel_loop", 0.0))
     assert again == first and "data:image/png;base64" in first
+
+
+def _frames(html):
+    return re.findall(r"data:image/png;base64,([A-Za-z0-9+/=\\n]+)", html)
+
+
+def test_html_frames_are_those_of_the_plain_matplotlib_path():
+    """stroke_animation_html skips the animation's idle redraws and the layout engine: the same pixels.
+
+    The plain path is FuncAnimation.to_jshtml on a figure that keeps matplotlib's placeholder engine
+    and its redraw after every frame.
+    """
+    loop = hs.gel_loop(0.0)
+    fast = _frames(animation.stroke_animation_html(loop, frames=8, cycles=1))
+    anim = animation.animate_stroke(loop, frames=8, cycles=1)
+    anim._fig.set_layout_engine("constrained")
+    anim._fig.set_layout_engine("none")  # a placeholder: savefig lays the figure out before each frame
+    try:
+        plain = _frames(anim.to_jshtml(fps=10, embed_frames=True, default_mode="loop"))
+    finally:
+        plt.close(anim._fig)
+    assert len(fast) == len(plain) == 8
+    assert fast == plain
+
+
+def test_animation_figure_has_no_layout_engine_even_when_rc_asks_for_one():
+    with mpl.rc_context({"figure.constrained_layout.use": True}):
+        anim = animation.animate_stroke(hs.gel_loop(0.0), frames=8, cycles=1)
+    try:
+        assert anim._fig.get_layout_engine() is None
+    finally:
+        plt.close(anim._fig)
+    del anim
+    gc.collect()  # collect it here, under this module's warning filter

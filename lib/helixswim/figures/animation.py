@@ -31,6 +31,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.animation import FuncAnimation
@@ -268,10 +269,14 @@ def animate_stroke(loop: Loop, *, frames: int = 20, cycles: int = 3, drag=None, 
         stamp.set_text(f"t/T = {motion.t[i] / loop.period:.2f}")
         return helix, axis_line, trail, origin, dot, stamp
 
-    # lay the figure out once; re-running the layout engine on every frame triples the cost
+    # lay the figure out once; re-running the layout engine on every frame triples the cost. Then no
+    # engine at all: "none" would leave a placeholder engine, and savefig lays out (draws, without
+    # rendering) any figure that has one before it renders the frame; None with the rc defaults that
+    # would otherwise bring an engine back
     update(0)
     fig.canvas.draw()
-    fig.set_layout_engine("none")
+    with mpl.rc_context({"figure.autolayout": False, "figure.constrained_layout.use": False}):
+        fig.set_layout_engine(None)
     anim = FuncAnimation(fig, update, frames=motion.t.size, interval=100, blit=False)
     anim.motion = motion
     anim.magnify = magnify
@@ -344,6 +349,9 @@ def stroke_animation_html(loop: Loop, *, cache=None, **kwargs) -> str:
 
     anim = animate_stroke(loop, **kwargs)
     try:
+        # each frame is drawn by savefig; the animation's own idle redraw after every frame is of a
+        # canvas nobody looks at here (headless, frames go to PNG), so it is skipped: a third of the cost
+        anim._fig.canvas.draw_idle = lambda *args, **kw: None
         html = anim.to_jshtml(fps=10, embed_frames=True, default_mode="loop")
     finally:
         plt.close(anim._fig)
