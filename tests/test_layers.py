@@ -16,6 +16,7 @@ Layers (see the README's layout section):
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 import pytest
@@ -107,7 +108,11 @@ def _imports():
             yield mod, path, node, targets, id(node) in in_function, "\n".join(lines[node.lineno - 1: node.end_lineno])
 
 
-IMPORTS = list(_imports())
+@functools.cache
+def imports() -> tuple:
+    """Every import statement of the package, parsed once, when a test first asks (not at collection:
+    every xdist worker collects every file, and the parse takes about a second)."""
+    return tuple(_imports())
 
 
 def test_every_module_has_a_layer():
@@ -117,7 +122,7 @@ def test_every_module_has_a_layer():
 
 def test_imports_flow_one_way():
     bad = []
-    for mod, path, node, targets, _, line in IMPORTS:
+    for mod, path, node, targets, _, line in imports():
         src = layer(mod)
         for t in targets:
             if t == "helixswim" or t == mod:
@@ -130,7 +135,7 @@ def test_imports_flow_one_way():
 
 
 def test_leaves_import_nothing_from_the_package():
-    bad = [f"{mod}: {line.strip()}" for mod, _, _, targets, _, line in IMPORTS
+    bad = [f"{mod}: {line.strip()}" for mod, _, _, targets, _, line in imports()
            if mod in LEAVES and any(t != mod for t in targets)]
     assert not bad, bad
 
@@ -138,7 +143,7 @@ def test_leaves_import_nothing_from_the_package():
 def test_imports_inside_functions_say_why():
     """An import in a function body is allowed only to break a cycle or keep an import light."""
     bad = [f"{path.relative_to(PKG)}:{node.lineno}: {line.strip()}"
-           for mod, path, node, _, inside, line in IMPORTS
+           for mod, path, node, _, inside, line in imports()
            if inside and not any(w in line for w in ("# cycle", "# lazy"))]
     assert not bad, "in-function imports without a '# cycle' or '# lazy' reason:\n" + "\n".join(bad)
 
