@@ -36,7 +36,9 @@ ONE_WORKER_FILES = {"test_claims.py"}
 #: registry computes (the SBT optima, the second settling run, the near-wall sweeps). On the other
 #: worker it started while the registry was still computing them and waited on their cache locks
 #: (measured: about 6 s idle in a cold run; the cache's "Computed once" lock makes the wait safe, not free)
-SAME_WORKER_AS = {"ch6_wall_sbt.ipynb": "tests/test_claims.py"}
+#: The report page, too: it shows every claim, so on the other worker it waited on (or computed) the
+#: registry's studies unless it ran last
+SAME_WORKER_AS = {"ch6_wall_sbt.ipynb": "tests/test_claims.py", "report.ipynb": "tests/test_claims.py"}
 
 
 def pytest_configure(config):
@@ -62,15 +64,19 @@ def pytest_xdist_make_scheduler(config, log):
 
 
 #: the longest units of a cold `make test` (measured on this 2-core machine: the claims registry about
-#: 95 s and chapter 6 after it about 25 s (SAME_WORKER_AS), chapter 5 about 45 s, the settling run about
-#: 33 s, the SBT optima about 15 s), dispatched first so that the two xdist workers share them and the many
-#: short tests fill in behind; a scheduling order only, every test still runs. The settling run goes before
-#: chapter 5: the registry computes the SBT phase scan chapter 5 opens with, and started together the two
-#: computed it at once, one of them waiting on the other's cache lock (measured: about 6 s idle)
+#: 95 s and chapter 6 after it about 20 s (SAME_WORKER_AS), chapter 5 about 38 s, the settling run about
+#: 34 s, the SBT optima about 15 s, every other notebook 4 to 12 s, the SBT Green's theorem test 8 s),
+#: dispatched first so that the two xdist workers share them and the many short tests fill in behind; a
+#: scheduling order only, every test still runs. The settling run goes before chapter 5: the registry
+#: computes the SBT phase scan chapter 5 opens with, and started together the two computed it at once,
+#: one of them waiting on the other's cache lock (measured: about 6 s idle). The short notebooks were
+#: collected last and so ran last: the worker that drew two of them ended 6 s after the other
 LONGEST_FIRST = ("tests/test_claims.py", "book/ch6_wall_sbt.ipynb",
                  "tests/test_wall_studies.py::test_settling_swimmer_stays_inside_the_laws_range",
                  "book/ch5_beyond_rft.ipynb", "tests/test_sbt_optimal.py", "book/ch4_symmetry_breaking.ipynb",
-                 "book/explore.ipynb")
+                 "tests/test_sbt.py::test_sbt_area_integral_equals_net_displacement_green_theorem",
+                 "book/ch3_motility_maps.ipynb", "book/ch2_small_radius.ipynb", "book/explore.ipynb",
+                 "book/ch1_kinematics.ipynb")
 
 
 def _dispatch_rank(item):
