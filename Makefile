@@ -36,27 +36,13 @@ ONE_BLAS := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 # threads on the two cores; results do not depend on it (tests/test_solver.py checks 1 against 2)
 ONE_THREAD := $(ONE_BLAS) HELIXSWIM_THREADS=1
 
-# Bytecode, once per new venv: both xdist workers import the same modules at collection, and in a
-# new venv each compiled all of them side by side (collection 10.0 s against 2.6 s with bytecode).
-# Two processes compile two halves at once instead, the test tools and the science (about 4 s);
-# what they leave out is still compiled on first import, as before
-BYTECODE := $(VENV)/.bytecode
-WARM_TOOLS := import sympy, hypothesis, hypothesis.strategies, hypothesis.extra.numpy, yaml, execnet, \
-	platformdirs, nbclient, nbformat, jsonschema, jupyter_client, pytest, xdist, nbmake.pytest_items
-WARM_SCIENCE := import importlib, pkgutil, scipy.integrate, scipy.optimize, scipy.interpolate, scipy.linalg, \
-	scipy.special, matplotlib.pyplot, helixswim; [importlib.import_module(m.name) for m in \
-	pkgutil.walk_packages(helixswim.__path__, "helixswim.") if not m.name.endswith("__main__")]
-$(BYTECODE): $(STAMP)
-	$(BIN)/python -c '$(WARM_TOOLS)' & tools=$$!; $(BIN)/python -c '$(WARM_SCIENCE)' && wait $$tools
-	touch $@
-
 ## make test: unit and property tests, and every notebook through nbmake, in one pytest run
 ## (the browser tests need the built book: `make browser-test`, after `make book`)
-test: $(STAMP) $(BYTECODE)
+test: $(STAMP)
 	$(ONE_THREAD) $(BIN)/python -m pytest -n 2 -m "not browser" tests $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort) --nbmake --nbmake-timeout=600
 
 ## make test-fast: the edit loop -- everything but the slow tests (sympy, claims registry, notebooks)
-test-fast: $(STAMP) $(BYTECODE)
+test-fast: $(STAMP)
 	$(ONE_THREAD) $(BIN)/python -m pytest -n 2 -m "not browser and not slow" tests
 
 ## make book: build the HTML book into _build/html, executing every notebook; warnings fail
