@@ -10,12 +10,13 @@ STAMP := $(VENV)/.installed
 # about 10 s on a fresh machine where pip took about 40 s (README, "The two commands").
 # uv itself goes into .cache/ with the system pip, and makes the venv too (no pip or setuptools
 # seeded into it, which nothing here uses): 3.3 s for the whole install on a warm wheel cache,
-# against 7.0 s with `python -m venv` plus pip installing uv into it
+# against 7.0 s with `python -m venv` plus pip installing uv into it. uv has no dependencies, and
+# its few Python files are never run (the binary is): --no-deps --no-compile (about 0.5 s of 2.3 s)
 UV_VERSION := 0.13.15
 UV_DIR := .cache/uv-$(UV_VERSION)
 UV := $(UV_DIR)/bin/uv
 $(UV):
-	$(PYTHON) -m pip install --quiet --target $(UV_DIR) uv==$(UV_VERSION)
+	$(PYTHON) -m pip install --quiet --no-deps --no-compile --target $(UV_DIR) uv==$(UV_VERSION)
 
 $(BIN)/python: | $(UV)
 	$(UV) venv --quiet --python "$$($(PYTHON) -c 'import sys; print(sys.executable)')" $(VENV)
