@@ -75,8 +75,14 @@ def test_animation_draws_the_deforming_helix_with_the_stated_magnification():
     gc.collect()  # collect it here, under this module's warning filter
 
 
-def test_jshtml_is_self_contained():
-    html = animation.stroke_animation_html(hs.gel_loop(0.0), frames=8, cycles=1)
+@pytest.fixture(scope="module")
+def gel_html():
+    """The 8-frame animation of the gel loop, rendered once for the tests that read it."""
+    return animation.stroke_animation_html(hs.gel_loop(0.0), frames=8, cycles=1)
+
+
+def test_jshtml_is_self_contained(gel_html):
+    html = gel_html
     assert "data:image/png;base64" in html and "<script" in html
     assert "http://" not in html and "https://" not in html
 
@@ -94,15 +100,14 @@ def _frames(html):
     return re.findall(r"data:image/png;base64,([A-Za-z0-9+/=\\n]+)", html)
 
 
-def test_html_frames_are_those_of_the_plain_matplotlib_path():
+def test_html_frames_are_those_of_the_plain_matplotlib_path(gel_html):
     """stroke_animation_html skips the animation's idle redraws and the layout engine: the same pixels.
 
     The plain path is FuncAnimation.to_jshtml on a figure that keeps matplotlib's placeholder engine
     and its redraw after every frame.
     """
-    loop = hs.gel_loop(0.0)
-    fast = _frames(animation.stroke_animation_html(loop, frames=8, cycles=1))
-    anim = animation.animate_stroke(loop, frames=8, cycles=1)
+    fast = _frames(gel_html)
+    anim = animation.animate_stroke(hs.gel_loop(0.0), frames=8, cycles=1)
     anim._fig.set_layout_engine("constrained")
     anim._fig.set_layout_engine("none")  # a placeholder: savefig lays the figure out before each frame
     try:
