@@ -97,7 +97,8 @@ def test_cached_animation_is_the_rendered_one(tmp_path, monkeypatch):
 
 
 def _frames(html):
-    return re.findall(r"data:image/png;base64,([A-Za-z0-9+/=\\n]+)", html)
+    """The base64 PNG of every frame (matplotlib breaks each into lines ending in a backslash)."""
+    return re.findall(r"data:image/png;base64,([A-Za-z0-9+/=\\\n]+)", html)
 
 
 def test_html_frames_are_those_of_the_plain_matplotlib_path(gel_html):
@@ -114,7 +115,7 @@ def test_html_frames_are_those_of_the_plain_matplotlib_path(gel_html):
         plain = _frames(anim.to_jshtml(fps=10, embed_frames=True, default_mode="loop"))
     finally:
         plt.close(anim._fig)
-    assert len(fast) == len(plain) == 8
+    assert len(fast) == len(plain) == 8 and min(map(len, fast)) > 10_000  # whole frames, not a header
     assert fast == plain
 
 
