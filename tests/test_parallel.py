@@ -7,12 +7,11 @@ the engine the README's "Scaling out" section points at.
 from __future__ import annotations
 
 import os
-import subprocess
-import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
+from threadpoolctl import threadpool_limits
 
 import helixswim as hs
 from helixswim.analysis import motility, optimal, phase
@@ -52,22 +51,18 @@ def test_threads_give_the_serial_map_bit_for_bit(no_cache):
 MULTISTART = dict(target="dtheta", n_random=1, n=24, maxiter=3)
 
 
-def _multistart_with_one_blas_thread(tmp_path):
-    """Serial multistart in a fresh process with OpenBLAS at one thread, as dask's workers run it.
+def _multistart_with_one_blas_thread():
+    """Serial multistart with OpenBLAS at one thread, as dask's workers run it.
 
     SLSQP's iterations amplify the last-bit differences that OpenBLAS's thread
     count makes (measured: 4e-6 in the optimum after three iterations), so an
     optimisation is bit for bit only at equal BLAS thread counts; dask starts
-    its workers with OMP/OPENBLAS/MKL_NUM_THREADS=1.
+    its workers with OMP/OPENBLAS/MKL_NUM_THREADS=1. threadpoolctl sets the same
+    limit here, in this process (it used to be a fresh process with those
+    variables, about a second of start-up and imports more).
     """
-    out = tmp_path / "serial_multistart.npz"
-    code = ("import sys, numpy as np; from helixswim.analysis import optimal; "
-            f"r = optimal.multistart(**{MULTISTART!r}); np.savez(sys.argv[1], **r)")
-    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-           "HELIXSWIM_CACHE": "off"}
-    subprocess.run([sys.executable, "-c", code, str(out)], env=env, check=True, timeout=600)
-    with np.load(out) as f:
-        return {k: f[k] for k in f.files}
+    with threadpool_limits(limits=1):
+        return optimal.multistart(**MULTISTART)
 
 
 @pytest.mark.slow
@@ -78,7 +73,7 @@ def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache, tmp_p
     serial_map = motility.circulation_map(law, rh_edges=RH_EDGES, alpha_edges=ALPHA_EDGES)
     phis = np.linspace(0, 2 * np.pi, 4, endpoint=False)
     serial_scan = phase.phase_scan(phis, drag=hs.RFT())
-    serial_opt = _multistart_with_one_blas_thread(tmp_path)
+    serial_opt = _multistart_with_one_blas_thread()
     with parallel.local_cluster(2) as cluster, distributed.Client(cluster) as client:
         # the workers start without dask's default malloc trim threshold (parallel.DASK_WORKER_CONFIG):
         # they inherit this process's setting (none, or the Makefile's), not distributed's 65536
