@@ -15,8 +15,9 @@ from jupyter_client.session import Session
 from helixswim.tools import kernelwake
 
 ROOT = Path(__file__).resolve().parents[1]
-#: a wait counts as hung if it has not returned after this long (the patched one returns within one slice)
-HUNG_S = 3.0
+#: a wait counts as hung if it has not returned after this long: three slices (SLICE_S = 0.5 s; the patched
+#: wait returns within one)
+HUNG_S = 3 * kernelwake.SLICE_S
 
 
 def _free_port():
