@@ -35,9 +35,9 @@ ONE_WORKER_FILES = {"test_claims.py"}
 #: units sent to the same worker as another file, after it: chapter 6 reads the studies the claims
 #: registry computes (the SBT optima, the second settling run, the near-wall sweeps). On the other
 #: worker it started while the registry was still computing them and waited on their cache locks
-#: (measured: about 6 s idle in a cold run; the cache's "Computed once" lock makes the wait safe, not free)
-#: The report page, too: it shows every claim, so on the other worker it waited on (or computed) the
-#: registry's studies unless it ran last
+#: (measured: about 6 s idle in a cold run; the cache's "Computed once" lock makes the wait safe, not free).
+#: The report page goes there too: it shows every claim, so on the other worker it waited on (or computed)
+#: the registry's studies unless it ran last
 SAME_WORKER_AS = {"ch6_wall_sbt.ipynb": "tests/test_claims.py", "report.ipynb": "tests/test_claims.py"}
 
 

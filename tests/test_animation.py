@@ -82,9 +82,8 @@ def gel_html():
 
 
 def test_jshtml_is_self_contained(gel_html):
-    html = gel_html
-    assert "data:image/png;base64" in html and "<script" in html
-    assert "http://" not in html and "https://" not in html
+    assert "data:image/png;base64" in gel_html and "<script" in gel_html
+    assert "http://" not in gel_html and "https://" not in gel_html
 
 
 def test_cached_animation_is_the_rendered_one(tmp_path, monkeypatch):

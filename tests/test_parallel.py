@@ -11,7 +11,6 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
-from threadpoolctl import threadpool_limits
 
 import helixswim as hs
 from helixswim.analysis import motility, optimal, phase
@@ -57,16 +56,17 @@ def _multistart_with_one_blas_thread():
     SLSQP's iterations amplify the last-bit differences that OpenBLAS's thread
     count makes (measured: 4e-6 in the optimum after three iterations), so an
     optimisation is bit for bit only at equal BLAS thread counts; dask starts
-    its workers with OMP/OPENBLAS/MKL_NUM_THREADS=1. threadpoolctl sets the same
-    limit here, in this process (it used to be a fresh process with those
-    variables, about a second of start-up and imports more).
+    its workers with OMP/OPENBLAS/MKL_NUM_THREADS=1. The library's own
+    :func:`~helixswim.tools.parallel.one_blas_thread` sets the same limit here,
+    in this process (it used to be a fresh process with those variables, about a
+    second of start-up and imports more).
     """
-    with threadpool_limits(limits=1):
+    with parallel.one_blas_thread():
         return optimal.multistart(**MULTISTART)
 
 
 @pytest.mark.slow
-def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache, tmp_path):
+def test_dask_local_cluster_gives_the_serial_results_bit_for_bit(no_cache):
     """An SBT map (a grid, chunked) and a phase scan (one task per phase) on two worker processes."""
     distributed = pytest.importorskip("distributed")
     law = hs.SBT()
