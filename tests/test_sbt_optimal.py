@@ -5,7 +5,8 @@ import pytest
 
 from helixswim.analysis.sbt_optimal import (GAP_C, exact_measures, helix_gap, loop_gap, sbt_fields, sbt_optima)
 from helixswim.analysis.motility import connection_and_curl
-from helixswim.analysis.optimal import dissipation_metric
+from helixswim.analysis import sbt_optimal as so
+from helixswim.analysis.optimal import dissipation_metric, ellipse_params
 from helixswim.models.sbt import SBT, helix_metrics
 from helixswim.paper.parameters import R_F
 
@@ -35,6 +36,29 @@ def test_helix_gap_refuses_bad_input():
         helix_gap(0.5, -0.1)
     with pytest.raises(ValueError, match="c must be"):
         sbt_optima(c=2.0)
+
+
+def test_gap_constraint_forms_its_jacobian_only_when_read(monkeypatch):
+    """SLSQP reads the gap constraint's value at every trial point and its Jacobian only where it steps."""
+    p = ellipse_params(0.3, 0.05, 0.6, 0.05)
+    calls = []
+    gap = so.helix_gap
+    monkeypatch.setattr(so, "helix_gap", lambda a, r: calls.append(np.size(a)) or gap(a, r))
+    ineq = so._gap_inequality(GAP_C, R_F, 64)
+    g = ineq(p)[0]
+    assert calls == [64]  # the value alone: one sample set, no difference neighbours
+    g_again, jac = ineq(p)  # unpacks as a pair; the value is not formed again
+    assert g_again is g and calls == [64, 4 * 64] and len(ineq(p)) == 2
+    assert ineq(p)[1] is jac and len(calls) == 2  # the Jacobian is kept with its point
+    assert np.array_equal(g[64:128], so._loop_samples(p, 64)[0] - so.RH_LO)
+    # the gap rows against central differences of the value itself (helix_gap is smooth here)
+    h = 1e-5
+    fd = np.stack([(ineq(p + h * e)[0] - ineq(p - h * e)[0]) / (2 * h) for e in np.eye(p.size)], axis=-1)
+    assert jac.shape == (3 * 64, p.size)
+    assert np.allclose(jac[:64], fd[:64], rtol=1e-4, atol=1e-6 * np.abs(jac[:64]).max())
+    assert np.allclose(jac[64:], fd[64:], rtol=0, atol=1e-9)  # the r_h rows: +-b, linear in p
+    with pytest.raises(IndexError):
+        ineq(p)[2]
 
 
 def test_surrogate_matches_exact_sbt_inside_the_range():

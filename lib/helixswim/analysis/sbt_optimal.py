@@ -246,38 +246,66 @@ def loop_gap(params, *, n: int = 64):
     return float(helix_gap(np.clip(al, 1e-6, 1 - 1e-6), np.maximum(rh, 1e-6)).min())
 
 
-def _gap_inequality(c, r_f, n):
-    """p -> (g, dg/dp): gap / (c r_f) - 1 >= 0 and r_h in [RH_LO, RH_HI] on every sample."""
+#: an infinite gap (less than a turn) is capped in the constraint: smooth enough, and always feasible
+_GAP_CAP = 10.0
 
-    memo = {}
+
+def _gap_inequality(c, r_f, n):
+    """p -> (g, dg/dp): gap / (c r_f) - 1 >= 0 and r_h in [RH_LO, RH_HI] on every sample.
+
+    The pair is a :class:`_GapPair`: dg/dp is formed when it is first read. SLSQP reads the value at every
+    trial point of its line search and the Jacobian only where it takes a step (measured in sbt_optima: at
+    about 2 points in 7), and the Jacobian's four central-difference neighbours are four fifths of the gap
+    evaluations. helix_gap is elementwise, so the value and the neighbours computed apart are the bits
+    computed together.
+    """
+    s = c * r_f
+    last = {}
 
     def fun(p):
         key = np.asarray(p, float).tobytes()
-        if key not in memo:  # SLSQP asks for the value and the Jacobian separately
-            memo.clear()
-            memo[key] = _evaluate(p)
-        return memo[key]
-
-    def _evaluate(p):
-        rh, al, b = _loop_samples(p, n)
-        al_c, rh_c = np.clip(al, 1e-6, 1 - 1e-6), np.maximum(rh, 1e-6)
-        cap = 10.0  # an infinite gap (less than a turn) is capped: smooth enough, and always feasible
-        h_a, h_r = 1e-6, 1e-6 * rh_c
-        # the gap and its four central-difference neighbours in one call (helix_gap is elementwise)
-        a_up, a_dn = np.clip(al_c + h_a, 1e-6, 1 - 1e-6), np.clip(al_c - h_a, 1e-6, 1 - 1e-6)
-        gaps = helix_gap(np.concatenate([al_c, a_up, a_dn, al_c, al_c]),
-                         np.concatenate([rh_c, rh_c, rh_c, rh_c + h_r, rh_c - h_r]))
-        d, up_a, dn_a, up_r, dn_r = np.minimum(gaps, cap).reshape(5, -1)
-        d_a = (up_a - dn_a) / (2 * h_a)
-        d_r = (up_r - dn_r) / (2 * h_r)
-        s = c * r_f
-        zero = np.zeros_like(b)
-        g = np.concatenate([d / s - 1, rh - RH_LO, RH_HI - rh])
-        jac = np.vstack([np.hstack([(d_r / s)[:, None] * b, (d_a / s)[:, None] * b]),
-                         np.hstack([b, zero]), np.hstack([-b, zero])])
-        return g, jac
+        if last.get("key") != key:  # SLSQP asks for the value and the Jacobian separately
+            rh, al, b = _loop_samples(p, n)
+            al_c, rh_c = np.clip(al, 1e-6, 1 - 1e-6), np.maximum(rh, 1e-6)
+            d = np.minimum(helix_gap(al_c, rh_c), _GAP_CAP)
+            g = np.concatenate([d / s - 1, rh - RH_LO, RH_HI - rh])
+            last.update(key=key, pair=_GapPair(g, al_c, rh_c, b, s))
+        return last["pair"]
 
     return fun
+
+
+class _GapPair:
+    """(g, dg/dp) of :func:`_gap_inequality`; indexing and unpacking as a tuple, dg/dp formed on first read."""
+
+    def __init__(self, g, al_c, rh_c, b, s):
+        self._g, self._args, self._jac = g, (al_c, rh_c, b, s), None
+
+    def __len__(self):
+        return 2
+
+    def __iter__(self):
+        return iter((self[0], self[1]))
+
+    def __getitem__(self, i):
+        if i in (0, -2):
+            return self._g
+        if i not in (1, -1):
+            raise IndexError(i)
+        if self._jac is None:
+            al_c, rh_c, b, s = self._args
+            h_a, h_r = 1e-6, 1e-6 * rh_c
+            # the four central-difference neighbours of the gap in one call (helix_gap is elementwise)
+            a_up, a_dn = np.clip(al_c + h_a, 1e-6, 1 - 1e-6), np.clip(al_c - h_a, 1e-6, 1 - 1e-6)
+            gaps = helix_gap(np.concatenate([a_up, a_dn, al_c, al_c]),
+                             np.concatenate([rh_c, rh_c, rh_c + h_r, rh_c - h_r]))
+            up_a, dn_a, up_r, dn_r = np.minimum(gaps, _GAP_CAP).reshape(4, -1)
+            d_a = (up_a - dn_a) / (2 * h_a)
+            d_r = (up_r - dn_r) / (2 * h_r)
+            zero = np.zeros_like(b)
+            self._jac = np.vstack([np.hstack([(d_r / s)[:, None] * b, (d_a / s)[:, None] * b]),
+                                   np.hstack([b, zero]), np.hstack([-b, zero])])
+        return self._jac
 
 
 def exact_measures(params, *, r_f: float = R_F, n: int = 64, work: bool = False) -> np.ndarray:
