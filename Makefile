@@ -36,15 +36,20 @@ ONE_BLAS := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 # and one solver thread each: solve_shape's own pool (two threads on two cores) would put four
 # threads on the two cores; results do not depend on it (tests/test_solver.py checks 1 against 2)
 ONE_THREAD := $(ONE_BLAS) HELIXSWIM_THREADS=1
+# glibc's malloc keeps 64 MB at the top of the heap instead of giving it back after every call: the
+# near-wall right-hand side frees and reallocates about 1 MB of kernel temporaries per evaluation, and
+# each regrowth of the heap faulted fresh pages in. The settling run (about 16,000 evaluations) took
+# 0.88 x the CPU time, median of 10 paired runs, bit for bit the same (README, "The two commands")
+HEAP := MALLOC_TOP_PAD_=67108864
 
 ## make test: unit and property tests, and every notebook through nbmake, in one pytest run
 ## (the browser tests need the built book: `make browser-test`, after `make book`)
 test: $(STAMP)
-	$(ONE_THREAD) $(BIN)/python -m pytest -n 2 -m "not browser" tests $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort) --nbmake --nbmake-timeout=600
+	$(ONE_THREAD) $(HEAP) $(BIN)/python -m pytest -n 2 -m "not browser" tests $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort) --nbmake --nbmake-timeout=600
 
 ## make test-fast: the edit loop -- everything but the slow tests (sympy, claims registry, notebooks)
 test-fast: $(STAMP)
-	$(ONE_THREAD) $(BIN)/python -m pytest -n 2 -m "not browser and not slow" tests
+	$(ONE_THREAD) $(HEAP) $(BIN)/python -m pytest -n 2 -m "not browser and not slow" tests
 
 ## make book: build the HTML book into _build/html, executing every notebook; warnings fail
 book: $(STAMP) vendor
