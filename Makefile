@@ -36,11 +36,12 @@ ONE_BLAS := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 # and one solver thread each: solve_shape's own pool (two threads on two cores) would put four
 # threads on the two cores; results do not depend on it (tests/test_solver.py checks 1 against 2)
 ONE_THREAD := $(ONE_BLAS) HELIXSWIM_THREADS=1
-# glibc's malloc keeps 64 MB at the top of the heap instead of giving it back after every call: the
-# near-wall right-hand side frees and reallocates about 1 MB of kernel temporaries per evaluation, and
-# each regrowth of the heap faulted fresh pages in. The settling run (about 16,000 evaluations) took
-# 0.88 x the CPU time, median of 10 paired runs, bit for bit the same (README, "The two commands")
-HEAP := MALLOC_TOP_PAD_=67108864
+# glibc's malloc: never give freed heap back to the system (trim threshold 1 GB), and serve arrays up to
+# 32 MB from the heap, not from fresh mmap pages (its default adapts between 128 kB and 32 MB). The near-wall
+# right-hand side frees and reallocates about 1 MB of kernel temporaries per evaluation, and each regrowth of
+# the heap faulted fresh pages in: the settling run (about 16,000 evaluations) took 0.89 x the CPU time,
+# median of 10 paired runs (system time 0.45 -> 0.05 s of 4.2 s), with bit for bit the same results
+HEAP := MALLOC_TRIM_THRESHOLD_=1073741824 MALLOC_MMAP_THRESHOLD_=33554432
 
 ## make test: unit and property tests, and every notebook through nbmake, in one pytest run
 ## (the browser tests need the built book: `make browser-test`, after `make book`)
