@@ -5,7 +5,8 @@ MathJax has typeset and saved widgets have rendered, the test fails on:
 
 * **clipped content**: a display equation (``div.math``, a display
   ``mjx-container``), a table, an output block (``.cell_output`` and its
-  ``pre``) or a figure (``figure``, ``img``) whose ``scrollWidth`` (or drawn
+  ``pre``), a code cell (``.cell_input pre``: a line that scrolls) or a
+  figure (``figure``, ``img``) whose ``scrollWidth`` (or drawn
   width) exceeds the width of its container -- the nearest ancestor that
   clips or scrolls (``overflow-x`` not ``visible``), else the article column
   -- or that runs past the column's right edge;
@@ -72,7 +73,7 @@ _READY_JS = """async () => {
 
 _MEASURE_JS = """() => {
   const article = document.querySelector('article.bd-article') || document.querySelector('main') || document.body;
-  const sel = 'div.math, mjx-container[display="true"], table, .cell_output, .cell_output pre, div.output pre, figure, img';
+  const sel = 'div.math, mjx-container[display="true"], table, .cell_output, .cell_output pre, div.output pre, .cell_input pre, figure, img';
   function clipper(el) {
     for (let p = el.parentElement; p && p !== article; p = p.parentElement) {
       const ox = getComputedStyle(p).overflowX;
